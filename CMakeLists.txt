@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because PCL's config pulls VTK, whose config needs MPI::MPI_C (SPEC §1).
+project(TerrainPlanner VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TP_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(TP_BUILD_TESTS "Build the tests" ON)
+option(TP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra)
+# GCC 12's -Wrestrict misfires on `"literal" + std::string&&` inside libstdc++ (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(TP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+# Layout shared by the build tree and an install: bin/tplan finds its plugins in
+# ../lib/terrainplanner/plugins, so neither needs an absolute path compiled in.
+set(TP_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/terrainplanner/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(TP_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${TP_PLUGIN_SUBDIR}")
+# Installed programs and plugins find libterrainplanner_core relative to themselves.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(yaml-cpp REQUIRED)
+find_package(GDAL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+include(cmake/TerrainPlannerPlugin.cmake)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(hosts)
+
+if(TP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Package config for out-of-tree plugins: find_package(TerrainPlanner) -> TerrainPlanner::core
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/TerrainPlannerConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/TerrainPlannerConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TerrainPlanner")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/TerrainPlannerConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/TerrainPlannerConfig.cmake"
+              "${PROJECT_BINARY_DIR}/TerrainPlannerConfigVersion.cmake"
+              cmake/TerrainPlannerPlugin.cmake
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TerrainPlanner")
+install(EXPORT TerrainPlannerTargets NAMESPACE TerrainPlanner::
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TerrainPlanner")
+install(DIRECTORY configs/ DESTINATION "${CMAKE_INSTALL_DATADIR}/terrainplanner/configs")

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tp/diagnostics.hpp"
+#include "tp/geometry/pose.hpp"
+#include "tp/io/map_source.hpp"
+#include "tp/params/param_values.hpp"
+#include "tp/plugins/plugin_kind.hpp"
+#include "tp/plugins/plugin_registry.hpp"
+#include "tp/vehicle.hpp"
+
+namespace tp {
+
+// One plugin as the config names it (Nav2's `plugin:` convention, spelled `type:` here).
+struct PluginSlot {
+  PluginKind kind = PluginKind::cost_term;
+  std::string type;
+  std::string name;     // instance name; defaults to the type
+  double weight = 1.0;  // lambda of a cost term in J(e); unused for other kinds
+  ParamValues params;   // validated against the plugin's schema
+  SourceMark where;
+};
+
+// A pipeline config after every check has passed (see docs/configuration.md).
+struct PipelineConfig {
+  std::filesystem::path file;
+  std::vector<std::filesystem::path> plugin_dirs;  // absolute
+  std::uint64_t seed = 1;
+  Vehicle vehicle;
+  ParamValues vehicle_params;
+  MapSourceSpec map;
+  ParamValues cost_model;  // alpha_fuse, c_high, soil_estimate
+  std::vector<PluginSlot> cost_terms;
+  std::optional<PluginSlot> primitives;
+  std::optional<PluginSlot> global_planner;
+  std::optional<PluginSlot> local_repairer;
+  std::optional<Pose2> start;
+  std::optional<Pose2> goal;
+};
+
+// The schema of the `cost_model:` section.
+const ParamSchema& costModelSchema();
+
+// Reads `file`, follows includes, adds the config's plugin_dirs to `registry`, and validates
+// every section and every plugin's parameters against the plugin's schema. Every problem of the
+// file is reported at once as `FILE:LINE:COLUMN: message` lines in one InputError.
+PipelineConfig loadPipelineConfig(const std::filesystem::path& file, PluginRegistry& registry);
+
+}  // namespace tp

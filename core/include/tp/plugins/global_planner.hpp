@@ -1,0 +1,42 @@
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "tp/geometry/pose.hpp"
+#include "tp/plan/plan_budget.hpp"
+#include "tp/plan/plan_outcome.hpp"
+#include "tp/plugins/plugin_context.hpp"
+
+namespace tp {
+
+// One query: start and goal, the budget, and an optional callback for anytime planners, called
+// after each improvement with (elapsed seconds, cost).
+struct PlanRequest {
+  Pose2 start;
+  Pose2 goal;
+  PlanBudget budget;
+  bool stop_at_first_solution = false;
+  std::function<void(double, double)> on_improvement;
+};
+
+struct PlanResult {
+  PlanStatus status;
+  Path path;                             // dense samples of the returned path
+  double cost = 0.0;                     // J of the path
+  double length_m = 0.0;
+  std::map<std::string, double> stats;   // iterations, nodes, first_solution_s, ...
+};
+
+// A planner from start to goal on the shared map and cost (Nav2's GlobalPlanner is the model):
+// configure() once, then any number of plan() calls.
+class GlobalPlanner {
+ public:
+  virtual ~GlobalPlanner();  // out of line: the vtable lives in tp_core
+
+  virtual void configure(const PlannerContext& context) = 0;
+  virtual PlanResult plan(const PlanRequest& request) = 0;
+};
+
+}  // namespace tp

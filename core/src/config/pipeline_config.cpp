@@ -1,0 +1,247 @@
+#include "tp/config/pipeline_config.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "tp/config/schema_validation.hpp"
+
+namespace tp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const ParamSchema& topLevelSchema() {
+  static const ParamSchema s{
+      stringListParam("plugin_dirs", std::vector<std::string>{},
+                      "extra plugin directories, searched after the defaults"),
+      integerParam("seed", 1, 0, 9007199254740992.0, "seed of every random choice in the run"),
+      numberListParam("start", std::vector<double>{}, "m, m, rad", std::nullopt, std::nullopt,
+                      std::nullopt, "start pose [x, y, yaw]"),
+      numberListParam("goal", std::vector<double>{}, "m, m, rad", std::nullopt, std::nullopt,
+                      std::nullopt, "goal pose [x, y, yaw]"),
+  };
+  return s;
+}
+
+// Sections that hold mappings or lists and are checked by their own code below.
+const std::set<std::string> kSections{"vehicle",    "map",            "cost_model",
+                                      "cost_terms", "primitives",     "global_planner",
+                                      "local_repairer"};
+
+struct Loader {
+  PluginRegistry& registry;
+  Diagnostics& diags;
+  PipelineConfig config;
+
+  const YamlEntry* section(const std::vector<YamlEntry>& top, const std::string& name) {
+    for (const auto& e : top)
+      if (e.key == name) return &e;
+    return nullptr;
+  }
+
+  void readTopLevel(const YamlNode& root, const std::vector<YamlEntry>& top);
+  void readPluginDirs(const ParamValues& values, const fs::path& base);
+  void readVehicle(const std::vector<YamlEntry>& top, const SourceMark& root_mark);
+  void readMap(const std::vector<YamlEntry>& top, const SourceMark& root_mark);
+  std::optional<PluginSlot> readSlot(const YamlNode& node, PluginKind kind, const std::string& what);
+  void readCostTerms(const YamlEntry& entry);
+  std::optional<Pose2> pose(const ParamValues& v, const std::string& name);
+};
+
+std::optional<Pose2> Loader::pose(const ParamValues& v, const std::string& name) {
+  const auto& l = v.numberList(name);
+  if (l.empty()) return std::nullopt;
+  if (l.size() != 3) {
+    diags.error(v.where(name), name + ": expected [x, y, yaw] (m, m, rad), got " +
+                                   std::to_string(l.size()) + " numbers");
+    return std::nullopt;
+  }
+  return Pose2{l[0], l[1], l[2]};
+}
+
+void Loader::readPluginDirs(const ParamValues& values, const fs::path& base) {
+  for (const auto& d : values.stringList("plugin_dirs")) {
+    fs::path p = d;
+    if (p.is_relative()) p = base / p;
+    config.plugin_dirs.push_back(p.lexically_normal());
+    const std::size_t before = registry.problems().size();
+    registry.addDirectory(config.plugin_dirs.back());
+    for (std::size_t i = before; i < registry.problems().size(); ++i)
+      if (registry.problems()[i].file == config.plugin_dirs.back())
+        diags.error(values.where("plugin_dirs"), "plugin_dirs: " + registry.problems()[i].str());
+  }
+}
+
+void Loader::readVehicle(const std::vector<YamlEntry>& top, const SourceMark& root_mark) {
+  const YamlEntry* e = section(top, "vehicle");
+  if (!e) {
+    diags.error(root_mark, "missing required section 'vehicle' (e.g. vehicle: {include: "
+                           "vehicles/jackal.yaml})");
+    return;
+  }
+  const auto entries = mappingEntries(e->value, "vehicle", diags);
+  const std::size_t before = diags.size();
+  config.vehicle_params = validateSection(entries, Vehicle::schema(), e->value.mark(), "vehicle", diags);
+  if (diags.size() != before) return;
+  try {
+    config.vehicle = Vehicle::fromParams(config.vehicle_params);
+  } catch (const InputError& ex) {
+    diags.error(e->value.mark(), ex.what());
+  }
+}
+
+void Loader::readMap(const std::vector<YamlEntry>& top, const SourceMark& root_mark) {
+  const YamlEntry* e = section(top, "map");
+  if (!e) {
+    diags.error(root_mark, "missing required section 'map' (types: " +
+                               [] {
+                                 std::string s;
+                                 for (const auto& n : mapSourceTypeNames()) s += (s.empty() ? "" : ", ") + n;
+                                 return s;
+                               }() + ")");
+    return;
+  }
+  const auto entries = mappingEntries(e->value, "map", diags);
+  config.map.where = e->value.mark();
+  config.map.base_dir = e->value.dir();
+  auto type_it = std::find_if(entries.begin(), entries.end(), [](auto& x) { return x.key == "type"; });
+  if (type_it == entries.end()) {
+    diags.error(e->value.mark(), "map: missing required key 'type'");
+    return;
+  }
+  config.map.type = type_it->value.node.Scalar();
+  const MapSourceType* t = findMapSourceType(config.map.type);
+  if (!t) {
+    std::string known;
+    for (const auto& n : mapSourceTypeNames()) known += (known.empty() ? "" : ", ") + n;
+    std::string msg = "map: unknown map source type '" + config.map.type + "' (known: " + known + ")";
+    const std::string near = closestMatch(config.map.type, mapSourceTypeNames());
+    if (!near.empty()) msg += "; did you mean '" + near + "'?";
+    diags.error(type_it->value.mark(), msg);
+    return;
+  }
+  config.map.params = validateSection(entries, t->schema, e->value.mark(), "map (" + t->type + ")",
+                                      diags, {"type"});
+}
+
+std::optional<PluginSlot> Loader::readSlot(const YamlNode& node, PluginKind kind,
+                                           const std::string& what) {
+  const auto entries = mappingEntries(node, what, diags);
+  PluginSlot slot;
+  slot.kind = kind;
+  slot.where = node.mark();
+  const YamlEntry* type = nullptr;
+  for (const auto& e : entries) {
+    if (e.key == "type") type = &e;
+    if (e.key == "name") slot.name = e.value.node.Scalar();
+  }
+  if (!node.node.IsMap()) return std::nullopt;
+  if (!type) {
+    diags.error(node.mark(), what + ": missing required key 'type' (known " + toString(kind) +
+                                 " types: " + [&] {
+                                   std::string s;
+                                   for (const auto& t : registry.typesOf(kind)) s += (s.empty() ? "" : ", ") + t;
+                                   return s.empty() ? std::string("none") : s;
+                                 }() + ")");
+    return std::nullopt;
+  }
+  slot.type = type->value.node.Scalar();
+  if (slot.name.empty()) slot.name = slot.type;
+  const PluginDescriptor* d = registry.find(kind, slot.type);
+  if (!d) {
+    diags.error(type->value.mark(), what + ": " + unknownPluginMessage(registry, kind, slot.type));
+    return std::nullopt;
+  }
+  std::set<std::string> reserved{"type", "name"};
+  if (kind == PluginKind::cost_term) {
+    // The weight is the framework's (lambda in J(e)), not the plugin's.
+    static const ParamSpec weight =
+        numberParam("weight", 1.0, "1", 0.0, 1.0e6, "lambda of this term in J(e)");
+    reserved.insert("weight");
+    for (const auto& e : entries)
+      if (e.key == "weight")
+        if (auto v = convertParam(e.value, weight, what, diags)) slot.weight = std::get<double>(*v);
+  }
+  slot.params = validateSection(entries, d->params, node.mark(), what + " (" + slot.type + ")",
+                                diags, reserved);
+  return slot;
+}
+
+void Loader::readCostTerms(const YamlEntry& entry) {
+  if (!entry.value.node.IsSequence()) {
+    diags.error(entry.value.mark(), "cost_terms must be a list of {type: ..., weight: ..., ...}");
+    return;
+  }
+  std::set<std::string> names;
+  std::size_t i = 0;
+  for (const auto& item : entry.value.node) {
+    const std::string what = "cost_terms[" + std::to_string(i++) + "]";
+    auto slot = readSlot(YamlNode{item, entry.value.file}, PluginKind::cost_term, what);
+    if (!slot) continue;
+    if (!names.insert(slot->name).second)
+      diags.error(slot->where, what + ": a second cost term named '" + slot->name +
+                                   "'; give one of them a different `name:`");
+    config.cost_terms.push_back(std::move(*slot));
+  }
+}
+
+void Loader::readTopLevel(const YamlNode& root, const std::vector<YamlEntry>& top) {
+  std::set<std::string> reserved = kSections;
+  const ParamValues values = validateSection(top, topLevelSchema(), root.mark(), "config", diags, reserved);
+  config.seed = std::uint64_t(values.integer("seed"));
+  // Plugin directories first: the plugin sections below are validated against what they hold.
+  readPluginDirs(values, root.dir());
+  config.start = pose(values, "start");
+  config.goal = pose(values, "goal");
+  readVehicle(top, root.mark());
+  readMap(top, root.mark());
+  if (const YamlEntry* e = section(top, "cost_model"))
+    config.cost_model = validateSection(mappingEntries(e->value, "cost_model", diags),
+                                        costModelSchema(), e->value.mark(), "cost_model", diags);
+  else
+    config.cost_model = ParamValues::defaultsOf(costModelSchema());
+  if (const YamlEntry* e = section(top, "cost_terms")) readCostTerms(*e);
+  const std::pair<const char*, PluginKind> singles[] = {
+      {"primitives", PluginKind::primitive_set},
+      {"global_planner", PluginKind::global_planner},
+      {"local_repairer", PluginKind::local_repairer}};
+  for (const auto& [name, kind] : singles) {
+    const YamlEntry* e = section(top, name);
+    if (!e) continue;
+    auto slot = readSlot(e->value, kind, name);
+    if (kind == PluginKind::primitive_set) config.primitives = slot;
+    if (kind == PluginKind::global_planner) config.global_planner = slot;
+    if (kind == PluginKind::local_repairer) config.local_repairer = slot;
+  }
+}
+
+}  // namespace
+
+const ParamSchema& costModelSchema() {
+  static const ParamSchema s{
+      numberParam("alpha_fuse", 1.5, "1", 0.0, 100.0, "weight of c_slope in c_total"),
+      numberParam("c_high", 1.0, "1", 0.0, 1.0e6, "a cell with c_total >= c_high is lethal"),
+      stringParam("soil_estimate", std::string("ucb"),
+                  "which soil map plans use: fail-safe upper bound or nominal", {"ucb", "mean"}),
+  };
+  return s;
+}
+
+PipelineConfig loadPipelineConfig(const fs::path& file, PluginRegistry& registry) {
+  Diagnostics diags;
+  Loader loader{registry, diags, {}};
+  loader.config.file = file;
+  const YamlNode root = loadYamlFile(file, diags);
+  if (root.node) {
+    if (!root.node.IsMap()) {
+      diags.error(root.mark(), "a pipeline config must be a mapping (vehicle:, map:, ...)");
+    } else {
+      loader.readTopLevel(root, mappingEntries(root, "config", diags));
+    }
+  }
+  diags.throwIfAny();
+  return std::move(loader.config);
+}
+
+}  // namespace tp

@@ -1,0 +1,106 @@
+#include "tp/cost/cost_model.hpp"
+
+#include <set>
+
+#include "tp/diagnostics.hpp"
+
+namespace tp {
+
+namespace {
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// Kahn's algorithm over "writer of L before reader of L"; ties keep config order so that the
+// run order is deterministic and predictable.
+std::vector<std::size_t> dependencyOrder(const std::vector<CostTermInstance>& terms,
+                                         const std::vector<CostTermLayers>& layers,
+                                         const TerrainMap& map) {
+  std::map<std::string, std::size_t> writer;
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    for (const auto& w : layers[i].writes) {
+      auto [it, fresh] = writer.emplace(w, i);
+      if (!fresh)
+        throw InputError("cost terms '" + terms[it->second].name + "' and '" + terms[i].name +
+                         "' both write layer '" + w + "'");
+    }
+  std::vector<std::set<std::size_t>> deps(terms.size());
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    for (const auto& r : layers[i].reads) {
+      auto it = writer.find(r);
+      if (it != writer.end() && it->second != i) deps[i].insert(it->second);
+      else if (it == writer.end() && !map.hasLayer(r))
+        throw InputError("cost term '" + terms[i].name + "' reads layer '" + r +
+                         "', which neither the map nor another cost term provides (map layers: " +
+                         join(map.layerNames()) + ")");
+    }
+  std::vector<std::size_t> order;
+  std::vector<bool> done(terms.size(), false);
+  while (order.size() < terms.size()) {
+    bool progressed = false;
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      if (done[i]) continue;
+      bool ready = true;
+      for (auto d : deps[i]) ready = ready && done[d];
+      if (!ready) continue;
+      order.push_back(i), done[i] = true, progressed = true;
+      break;
+    }
+    if (!progressed) {
+      std::vector<std::string> stuck;
+      for (std::size_t i = 0; i < terms.size(); ++i)
+        if (!done[i]) stuck.push_back(terms[i].name);
+      throw InputError("cost terms depend on each other in a cycle: " + join(stuck));
+    }
+  }
+  return order;
+}
+
+}  // namespace
+
+CostModel::CostModel(std::vector<CostTermInstance> terms, const TerrainMap& map) {
+  std::vector<CostTermLayers> layers;
+  for (const auto& t : terms) layers.push_back(t.term->layers());
+  for (std::size_t i : dependencyOrder(terms, layers, map)) {
+    terms_.push_back(terms[i]);
+    layers_.push_back(layers[i]);
+  }
+}
+
+std::vector<std::string> CostModel::lethalLayers() const {
+  std::vector<std::string> out;
+  for (const auto& l : layers_)
+    if (!l.lethal.empty()) out.push_back(l.lethal);
+  return out;
+}
+
+std::map<std::string, CellRegion> CostModel::update(TerrainMap& map) {
+  std::map<std::string, CellRegion> changed;
+  std::set<std::string> consumed;
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const CostTermLayers& l = layers_[i];
+    CellRegion in;
+    for (const auto& r : l.reads) in = in.united(map.dirty(r)), consumed.insert(r);
+    if (in.empty()) continue;
+    const CellRegion region = map.geometry().clip(in.grown(terms_[i].term->reach()));
+    terms_[i].term->update(map, region);
+    for (const auto& w : l.writes) {
+      map.markDirty(w, region);  // downstream terms see it in this same pass
+      changed[w] = changed[w].united(region);
+      consumed.insert(w);
+    }
+  }
+  for (const auto& name : consumed) map.clearDirty(name);
+  return changed;
+}
+
+std::map<std::string, CellRegion> CostModel::updateAll(TerrainMap& map) {
+  for (const auto& l : layers_)
+    for (const auto& r : l.reads) map.markDirty(r, map.geometry().full());
+  return update(map);
+}
+
+}  // namespace tp

@@ -1,0 +1,34 @@
+#include "tp/diagnostics.hpp"
+
+#include <sstream>
+
+namespace tp {
+
+InputError::~InputError() = default;
+
+std::string SourceMark::str() const {
+  if (file.empty()) return {};
+  if (line <= 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+std::string Diagnostic::str() const {
+  const std::string w = where.str();
+  return w.empty() ? message : w + ": " + message;
+}
+
+void Diagnostics::error(SourceMark where, std::string message) {
+  errors_.push_back({std::move(where), std::move(message)});
+}
+
+std::string Diagnostics::str() const {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < errors_.size(); ++i) out << (i ? "\n" : "") << errors_[i].str();
+  return out.str();
+}
+
+void Diagnostics::throwIfAny() const {
+  if (!errors_.empty()) throw InputError(str());
+}
+
+}  // namespace tp

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <filesystem>
+
+namespace tp::hosts {
+
+// An output directory that appears complete or not at all. Files are written into a staging
+// directory beside the target; commit() swaps it in place of the target (replacing a previous
+// run's output). If the host fails before commit(), the staging directory is removed and the
+// previous output, if any, is untouched.
+class OutputDirectory {
+ public:
+  explicit OutputDirectory(std::filesystem::path target);
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+  // Where to write now.
+  const std::filesystem::path& staging() const { return staging_; }
+  std::filesystem::path path(const std::string& name) const { return staging_ / name; }
+  void commit();
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+}  // namespace tp::hosts

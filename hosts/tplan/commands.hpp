@@ -1,0 +1,18 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace tp::cli {
+
+// Exit codes of every subcommand (README): the job succeeded, ran and failed, or got bad input.
+enum ExitCode { kOk = 0, kJobFailed = 1, kBadInput = 2 };
+
+// Each subcommand registers its options and returns the action to run once parsing succeeded.
+using Action = std::function<int()>;
+
+Action addPluginsCommand(CLI::App& app);
+Action addValidateCommand(CLI::App& app);
+Action addRunCommand(CLI::App& app);
+
+}  // namespace tp::cli

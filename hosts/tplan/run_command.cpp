@@ -1,0 +1,92 @@
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "commands.hpp"
+#include "output_directory.hpp"
+#include "tp/config/pipeline_config.hpp"
+#include "tp/io/geotiff_io.hpp"
+#include "tp/pipeline/pipeline_assembly.hpp"
+
+namespace tp::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+json layerStats(const FloatLayer& layer) {
+  double lo = INFINITY, hi = -INFINITY, sum = 0;
+  std::size_t known = 0;
+  for (float v : layer.data())
+    if (!std::isnan(v)) lo = std::min<double>(lo, v), hi = std::max<double>(hi, v), sum += v, ++known;
+  if (!known) return {{"known_fraction", 0.0}};
+  return {{"min", lo}, {"max", hi}, {"mean", sum / known},
+          {"known_fraction", double(known) / layer.data().size()}};
+}
+
+json summarize(const PipelineConfig& config, const AssembledPipeline& p, double build_ms,
+               double cost_ms) {
+  const GridGeometry& g = p.map->geometry();
+  json layers = json::object();
+  for (const auto& name : p.map->layerNames())
+    if (p.map->hasFloatLayer(name)) layers[name] = layerStats(p.map->floatLayer(name));
+  json terms = json::array();
+  for (const auto& t : p.cost_model.terms()) terms.push_back({{"name", t.name}, {"weight", t.weight}});
+  return {{"outcome", "success"},
+          {"config", config.file.string()},
+          {"seed", config.seed},
+          {"vehicle", config.vehicle.name},
+          {"map", {{"source", config.map.type}, {"cells", {g.nx(), g.ny()}},
+                   {"resolution_m", g.resolution()}, {"origin", {g.origin().x(), g.origin().y()}}}},
+          {"layers", layers},
+          {"cost_terms", terms},
+          {"timing_ms", {{"map_build", build_ms}, {"cost_update", cost_ms}}}};
+}
+
+void writeOutputs(const std::string& dir, const AssembledPipeline& p, const json& summary) {
+  hosts::OutputDirectory out(dir);
+  for (const auto& name : p.map->layerNames())
+    if (p.map->hasFloatLayer(name)) writeGeoTiff(*p.map, name, out.path(name + ".tif"));
+  std::ofstream(out.path("summary.json")) << summary.dump(2) << "\n";
+  out.commit();
+}
+
+}  // namespace
+
+Action addRunCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "Run the pipeline a config describes");
+  struct Options {
+    std::string config;
+    std::string out;
+    std::optional<std::uint64_t> seed;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("CONFIG", o->config, "Pipeline config (YAML)")->required();
+  cmd->add_option("--out", o->out, "Write summary.json and the map layers (GeoTIFF) here");
+  cmd->add_option("--seed", o->seed, "Override the config's seed");
+  return [o] {
+    PluginRegistry registry;
+    registry.addDefaultDirectories();
+    PipelineConfig config = loadPipelineConfig(o->config, registry);
+    if (o->seed) config.seed = *o->seed;
+    const auto t0 = Clock::now();
+    AssembledPipeline p = assemblePipeline(config, registry);
+    const double build_ms = msSince(t0);
+    const auto t1 = Clock::now();
+    p.cost_model.updateAll(*p.map);
+    const json summary = summarize(config, p, build_ms, msSince(t1));
+    if (!o->out.empty()) writeOutputs(o->out, p, summary);
+    std::cout << summary.dump(2) << "\n";
+    return int(kOk);
+  };
+}
+
+}  // namespace tp::cli

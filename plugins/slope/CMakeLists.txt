@@ -1,0 +1,1 @@
+tp_add_plugin(slope slope_cost.cpp)

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# README command 2: set up, build and run the whole test suite twice: a Release build, then a
+# build with -fsanitize=address,undefined.
+#   scripts/test.sh [--no-sanitize]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+jobs=$(nproc)
+
+"$root/scripts/setup.sh" "$root/build" -DCMAKE_BUILD_TYPE=Release
+ctest --test-dir "$root/build" -j "$jobs" --output-on-failure
+
+if [ "${1:-}" != "--no-sanitize" ]; then
+  # Bench programs are not run by the tests; skip them in the sanitizer build.
+  "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTP_SANITIZE=ON \
+    -DTP_BUILD_BENCH=OFF
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure
+fi

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(TP_TEST_DEFINITIONS
+  TP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TP_PLUGIN_DIR="${TP_PLUGIN_OUTPUT_DIR}"
+  TP_FIXTURE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test-fixtures"
+  TP_TPLAN="$<TARGET_FILE:tplan>")
+
+add_subdirectory(fixtures)
+
+# One test binary per tree that tests/ mirrors: core/, plugins/, hosts/.
+function(tp_add_test_binary name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
+  add_executable(${name} ${sources} support/test_support.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE tp_core GTest::gtest_main GTest::gmock yaml-cpp GDAL::GDAL
+                        nlohmann_json::nlohmann_json ${ARGN})
+  target_compile_definitions(${name} PRIVATE ${TP_TEST_DEFINITIONS})
+  add_dependencies(${name} tp_test_fixtures tplan)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+tp_add_test_binary(tp_core_tests core)
+tp_add_test_binary(tp_plugin_tests plugins)
+tp_add_test_binary(tp_host_tests hosts tp_host_common)
+
+# Installs the project into a temporary prefix and builds examples/ against it.
+add_test(NAME out_of_tree_plugin
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/out_of_tree_test.sh
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${TP_SANITIZE})
+set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 900)

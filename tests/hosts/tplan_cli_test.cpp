@@ -1,0 +1,93 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "test_support.hpp"
+
+namespace tp {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
+
+TEST(TplanCli, PluginsJsonListsEveryPluginWithItsSchema) {
+  const auto r = test::runCommand(tplan("plugins --json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto list = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(list.is_array());
+  const auto slope = std::find_if(list.begin(), list.end(), [](auto& p) { return p["type"] == "slope"; });
+  ASSERT_NE(slope, list.end());
+  EXPECT_EQ((*slope)["kind"], "cost_term");
+  EXPECT_EQ((*slope)["interface_version"], 1);
+  EXPECT_TRUE((*slope)["version"].is_string());
+  const auto& tau = (*slope)["params"][0];
+  for (const char* key : {"name", "type", "default", "unit", "min", "max", "doc"})
+    EXPECT_TRUE(tau.contains(key)) << key;
+  EXPECT_EQ(tau["name"], "tau_slope");
+  EXPECT_EQ(tau["default"], 1.0);
+}
+
+TEST(TplanCli, ValidateAcceptsTheDefaultConfig) {
+  const auto r = test::runCommand(tplan("validate " + test::sourceDir() + "/configs/default.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("ok"));
+}
+
+TEST(TplanCli, ValidateReportsThreeMistakesWithLineAndColumnAndExits2) {
+  test::TempDir dir;
+  std::ifstream in(test::sourceDir() + "/configs/default.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("include: vehicles/jackal.yaml"), 29,
+               "include: " + test::sourceDir() + "/configs/vehicles/jackal.yaml");
+  text.replace(text.find("alpha_fuse: 1.5"), 15, "alpha_fuse: -2");
+  text.replace(text.find("tau_slope"), 9, "tau_slop");
+  text.replace(text.find("resolution_m"), 12, "resolution");
+  const auto file = dir.write("bad.yaml", text);
+  const auto r = test::runCommand(tplan("validate " + file.string()));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("bad.yaml:"));
+  EXPECT_THAT(r.err, HasSubstr("cost_model.alpha_fuse: -2 is out of range; allowed [0, 100]"));
+  EXPECT_THAT(r.err, HasSubstr("unknown key 'tau_slop'; did you mean 'tau_slope'?"));
+  EXPECT_THAT(r.err, HasSubstr("unknown key 'resolution'; did you mean 'resolution_m'?"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;
+}
+
+TEST(TplanCli, RunWritesACompleteOutputDirectory) {
+  test::TempDir dir;
+  const auto out = dir / "run";
+  const auto r = test::runCommand(tplan("run " + test::sourceDir() +
+                                        "/configs/default.yaml --seed 4 --out " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_EQ(summary["outcome"], "success");
+  EXPECT_EQ(summary["seed"], 4);
+  EXPECT_TRUE(fs::exists(out / "elevation.tif"));
+  EXPECT_TRUE(fs::exists(out / "c_slope.tif"));
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("staging")));
+}
+
+TEST(TplanCli, BadInputLeavesNoOutputBehind) {
+  test::TempDir dir;
+  const auto bad = dir.write("bad.yaml", "vehicle: [\n");
+  const auto r = test::runCommand(tplan("run " + bad.string() + " --out " + (dir / "run").string()));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("bad.yaml:2:1: YAML syntax error"));
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}), 1);
+}
+
+TEST(TplanCli, UsageErrorsExit2AndHelpExits0) {
+  EXPECT_EQ(test::runCommand(tplan("frobnicate")).exit_code, 2);
+  EXPECT_EQ(test::runCommand(tplan("validate")).exit_code, 2);
+  const auto help = test::runCommand(tplan("run --help"));
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_THAT(help.out, HasSubstr("--seed"));
+}
+
+}  // namespace
+}  // namespace tp

@@ -1,0 +1,67 @@
+#include "test_support.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace tp::test {
+
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  path_ = fs::temp_directory_path() /
+          ("tp-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  fs::remove_all(path_);
+  fs::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+fs::path TempDir::write(const std::string& name, const std::string& text) const {
+  const fs::path p = path_ / name;
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+  return p;
+}
+
+fs::path sharedDataDir() {
+  if (const char* env = std::getenv("TP_SHARED_DATA")) return env;
+  const fs::path p = fs::path(TP_SOURCE_DIR) / ".." / "shared" / "data";
+  return fs::exists(p) ? p.lexically_normal() : fs::path{};
+}
+
+std::string sourceDir() { return TP_SOURCE_DIR; }
+std::string pluginDir() { return TP_PLUGIN_DIR; }
+std::string fixturePluginDir(const std::string& fixture) {
+  return std::string(TP_FIXTURE_PLUGIN_DIR) + "/" + fixture;
+}
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+CommandResult runCommand(const std::string& command) {
+  TempDir tmp;
+  const std::string full = command + " >" + (tmp / "out").string() + " 2>" + (tmp / "err").string();
+  const int status = std::system(full.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(tmp / "out");
+  r.err = slurp(tmp / "err");
+  return r;
+}
+
+}  // namespace tp::test

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace tp::test {
+
+// A fresh directory under the system temp dir, removed when the object goes out of scope.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  // Writes `text` to a file in the directory and returns its path.
+  std::filesystem::path write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+// ../shared/data of the source tree (TP_SHARED_DATA overrides); empty if absent.
+std::filesystem::path sharedDataDir();
+
+std::string sourceDir();
+std::string pluginDir();
+std::string fixturePluginDir(const std::string& fixture);
+
+// Runs a command through the shell; returns its exit code and captured stdout/stderr.
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+CommandResult runCommand(const std::string& command);
+
+}  // namespace tp::test
