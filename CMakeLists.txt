@@ -40,6 +40,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(GDAL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# OMPL 1.5.2 has no imported target (SPEC §1); wrap it in one. SYSTEM keeps its (and Eigen's)
+# warnings out of ours.
+find_package(ompl 1.5 REQUIRED)
+add_library(tp_ompl INTERFACE)
+target_include_directories(tp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(tp_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
 
 include(cmake/TerrainPlannerPlugin.cmake)
 

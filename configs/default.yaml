@@ -10,9 +10,7 @@ map:
   resolution_m: 0.1
   seed: -1                  # -1: the run's seed
 cost_model:
-  alpha_fuse: 1.5
-  c_high: 1.0
-  soil_estimate: ucb
+  c_high: 1.0               # c_total >= c_high is lethal
 cost_terms:
   - type: slope
     weight: 1.0

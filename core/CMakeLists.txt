@@ -11,10 +11,14 @@ target_include_directories(tp_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tp_core
   PUBLIC Eigen3::Eigen Boost::headers Boost::filesystem ${CMAKE_DL_LIBS}
-  PRIVATE yaml-cpp GDAL::GDAL noise)
+  PRIVATE yaml-cpp GDAL::GDAL noise fcl octomap)
 target_compile_features(tp_core PUBLIC cxx_std_20)
 
 install(TARGETS tp_core EXPORT TerrainPlannerTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# Lattice primitive files are JSON (tp/motion/lattice_file.hpp).
+target_link_libraries(tp_core PRIVATE nlohmann_json::nlohmann_json)
+add_subdirectory(ompl_bridge)

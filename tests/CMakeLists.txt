@@ -21,8 +21,8 @@ function(tp_add_test_binary name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-tp_add_test_binary(tp_core_tests core)
-tp_add_test_binary(tp_plugin_tests plugins)
+tp_add_test_binary(tp_core_tests core tp_ompl tp_ompl_bridge)
+tp_add_test_binary(tp_plugin_tests plugins tp_soil_bekker_model tp_attitude_model tp_ompl)
 tp_add_test_binary(tp_host_tests hosts tp_host_common)
 
 # Installs the project into a temporary prefix and builds examples/ against it.

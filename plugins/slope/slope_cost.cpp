@@ -38,7 +38,8 @@ void SlopeCost::configure(const PluginContext& context) {
 }
 
 CostTermLayers SlopeCost::layers() const {
-  return {{layers::kElevation}, {layers::kCSlope, kLethalLayer}, kLethalLayer};
+  // fuse weight alpha_fuse = 1.5 (SPEC §3): c_total = 1.5 c_slope + c_soil
+  return {{layers::kElevation}, {layers::kCSlope, kLethalLayer}, kLethalLayer, layers::kCSlope, 1.5};
 }
 
 void SlopeCost::update(TerrainMap& map, const CellRegion& region) {

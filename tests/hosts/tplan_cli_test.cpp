@@ -43,14 +43,14 @@ TEST(TplanCli, ValidateReportsThreeMistakesWithLineAndColumnAndExits2) {
   std::string text((std::istreambuf_iterator<char>(in)), {});
   text.replace(text.find("include: vehicles/jackal.yaml"), 29,
                "include: " + test::sourceDir() + "/configs/vehicles/jackal.yaml");
-  text.replace(text.find("alpha_fuse: 1.5"), 15, "alpha_fuse: -2");
+  text.replace(text.find("c_high: 1.0"), 11, "c_high: -2");
   text.replace(text.find("tau_slope"), 9, "tau_slop");
   text.replace(text.find("resolution_m"), 12, "resolution");
   const auto file = dir.write("bad.yaml", text);
   const auto r = test::runCommand(tplan("validate " + file.string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:"));
-  EXPECT_THAT(r.err, HasSubstr("cost_model.alpha_fuse: -2 is out of range; allowed [0, 100]"));
+  EXPECT_THAT(r.err, HasSubstr("cost_model.c_high: -2 is out of range; allowed [0, 1000000]"));
   EXPECT_THAT(r.err, HasSubstr("unknown key 'tau_slop'; did you mean 'tau_slope'?"));
   EXPECT_THAT(r.err, HasSubstr("unknown key 'resolution'; did you mean 'resolution_m'?"));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;

@@ -158,10 +158,15 @@ std::optional<PluginSlot> Loader::readSlot(const YamlNode& node, PluginKind kind
     // The weight is the framework's (lambda in J(e)), not the plugin's.
     static const ParamSpec weight =
         numberParam("weight", 1.0, "1", 0.0, 1.0e6, "lambda of this term in J(e)");
-    reserved.insert("weight");
-    for (const auto& e : entries)
+    static const ParamSpec fuse =
+        numberParam("fuse_weight", 1.0, "1", 0.0, 1.0e6, "factor of this term in c_total");
+    reserved.insert({"weight", "fuse_weight"});
+    for (const auto& e : entries) {
       if (e.key == "weight")
         if (auto v = convertParam(e.value, weight, what, diags)) slot.weight = std::get<double>(*v);
+      if (e.key == "fuse_weight")
+        if (auto v = convertParam(e.value, fuse, what, diags)) slot.fuse_weight = std::get<double>(*v);
+    }
   }
   slot.params = validateSection(entries, d->params, node.mark(), what + " (" + slot.type + ")",
                                 diags, reserved);
@@ -220,10 +225,13 @@ void Loader::readTopLevel(const YamlNode& root, const std::vector<YamlEntry>& to
 
 const ParamSchema& costModelSchema() {
   static const ParamSchema s{
-      numberParam("alpha_fuse", 1.5, "1", 0.0, 100.0, "weight of c_slope in c_total"),
       numberParam("c_high", 1.0, "1", 0.0, 1.0e6, "a cell with c_total >= c_high is lethal"),
-      stringParam("soil_estimate", std::string("ucb"),
-                  "which soil map plans use: fail-safe upper bound or nominal", {"ucb", "mean"}),
+      numberParam("unknown_cost", 0.5, "1", 0.0, 1.0e6,
+                  "c_total assumed for a cell whose cost is unknown (NaN); >= c_high forbids it"),
+      integerParam("quadrature_order", 3, 1, 8,
+                   "Gauss-Legendre points per sub-interval of J(e) (exact to degree 2m-1)"),
+      numberParam("sample_step_m", 0.0, "m", 0.0, 10.0,
+                  "spacing of the footprint checks along an edge; 0 = half the cell size"),
   };
   return s;
 }

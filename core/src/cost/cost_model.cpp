@@ -1,5 +1,6 @@
 #include "tp/cost/cost_model.hpp"
 
+#include <cmath>
 #include <set>
 
 #include "tp/diagnostics.hpp"
@@ -61,7 +62,9 @@ std::vector<std::size_t> dependencyOrder(const std::vector<CostTermInstance>& te
 
 }  // namespace
 
-CostModel::CostModel(std::vector<CostTermInstance> terms, const TerrainMap& map) {
+CostModel::CostModel(std::vector<CostTermInstance> terms, const TerrainMap& map,
+                     FusionParams fusion)
+    : fusion_(fusion) {
   std::vector<CostTermLayers> layers;
   for (const auto& t : terms) layers.push_back(t.term->layers());
   for (std::size_t i : dependencyOrder(terms, layers, map)) {
@@ -77,9 +80,59 @@ std::vector<std::string> CostModel::lethalLayers() const {
   return out;
 }
 
+std::vector<const CostTermInstance*> CostModel::rasterTerms() const {
+  std::vector<const CostTermInstance*> out;
+  for (std::size_t i = 0; i < terms_.size(); ++i)
+    if (!terms_[i].term->isPoseTerm() && !layers_[i].cost.empty()) out.push_back(&terms_[i]);
+  return out;
+}
+
+std::vector<const CostTermInstance*> CostModel::poseTerms() const {
+  std::vector<const CostTermInstance*> out;
+  for (const auto& t : terms_)
+    if (t.term->isPoseTerm()) out.push_back(&t);
+  return out;
+}
+
+void CostModel::fuse(TerrainMap& map, const CellRegion& region) const {
+  struct Input {
+    const FloatLayer* cost;
+    double weight;
+  };
+  std::vector<Input> costs;
+  std::vector<const FloatLayer*> lethal;
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    if (!layers_[i].cost.empty() && !terms_[i].term->isPoseTerm())
+      costs.push_back({&map.floatLayer(layers_[i].cost), terms_[i].fuse_weight});
+    if (!layers_[i].lethal.empty()) lethal.push_back(&map.floatLayer(layers_[i].lethal));
+  }
+  const FloatLayer* occupancy =
+      map.hasFloatLayer(layers::kOccupancy) ? &map.floatLayer(layers::kOccupancy) : nullptr;
+  FloatLayer& total = map.addFloatLayer(layers::kCTotal, 0.0f);
+  FloatLayer& mask = map.addFloatLayer(kLethalLayer, 0.0f);
+  for (int iy = region.iy0; iy < region.iy1; ++iy)
+    for (int ix = region.ix0; ix < region.ix1; ++ix) {
+      double c = 0.0;
+      bool unknown = false;
+      for (const auto& in : costs) {
+        const float v = (*in.cost)(ix, iy);
+        unknown = unknown || std::isnan(v);
+        c += std::isnan(v) ? 0.0 : in.weight * v;
+      }
+      if (unknown) c = std::max(c, fusion_.unknown_cost);
+      bool dead = c >= fusion_.c_high;
+      for (const FloatLayer* l : lethal) dead = dead || (*l)(ix, iy) > 0.5f;
+      if (occupancy && (*occupancy)(ix, iy) > 0.5f) c = INFINITY, dead = true;
+      total(ix, iy) = float(c);
+      mask(ix, iy) = dead ? 1.0f : 0.0f;
+    }
+}
+
 std::map<std::string, CellRegion> CostModel::update(TerrainMap& map) {
   std::map<std::string, CellRegion> changed;
   std::set<std::string> consumed;
+  CellRegion fused = map.dirty(layers::kOccupancy);
+  consumed.insert(layers::kOccupancy);
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const CostTermLayers& l = layers_[i];
     CellRegion in;
@@ -92,6 +145,12 @@ std::map<std::string, CellRegion> CostModel::update(TerrainMap& map) {
       changed[w] = changed[w].united(region);
       consumed.insert(w);
     }
+    fused = fused.united(region);
+  }
+  if (!fused.empty()) {
+    fuse(map, fused);
+    changed[layers::kCTotal] = fused;
+    changed[kLethalLayer] = fused;
   }
   for (const auto& name : consumed) map.clearDirty(name);
   return changed;
@@ -100,6 +159,7 @@ std::map<std::string, CellRegion> CostModel::update(TerrainMap& map) {
 std::map<std::string, CellRegion> CostModel::updateAll(TerrainMap& map) {
   for (const auto& l : layers_)
     for (const auto& r : l.reads) map.markDirty(r, map.geometry().full());
+  map.markDirty(layers::kOccupancy, map.geometry().full());
   return update(map);
 }
 

@@ -19,8 +19,10 @@ namespace {
 // Unique among concurrent writers: the process id separates processes, the counter threads.
 fs::path temporaryNameFor(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
-  const std::string name = "." + target.filename().string() + ".tmp-" +
-                           std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+  std::string name(1, '.');
+  name += target.filename().string();
+  name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   return target.parent_path() / name;
 }
 

@@ -60,14 +60,13 @@ DatasetPtr openRaster(const fs::path& file) {
   if (!fs::exists(file, ec)) throw InputError(file.string() + ": no such file");
   if (fs::is_directory(file, ec)) throw InputError(file.string() + ": is a directory");
   CPLErrorReset();
-  DatasetPtr ds(GDALDataset::Open(file.c_str(),
-                                  GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
+  DatasetPtr ds(
+      GDALDataset::Open(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
   if (!ds) throw InputError(file.string() + ": cannot read raster: " + lastError());
   if (ds->GetRasterCount() < 1) throw InputError(file.string() + ": raster has no band");
   if (std::size_t(ds->GetRasterXSize()) * std::size_t(ds->GetRasterYSize()) > kMaxCells)
-    throw InputError(file.string() + ": raster too large (" +
-                     std::to_string(ds->GetRasterXSize()) + " x " +
-                     std::to_string(ds->GetRasterYSize()) + " pixels)");
+    throw InputError(file.string() + ": raster too large (" + std::to_string(ds->GetRasterXSize()) +
+                     " x " + std::to_string(ds->GetRasterYSize()) + " pixels)");
   return ds;
 }
 
@@ -103,8 +102,7 @@ GridGeometry gridOf(const GeoTransform& gt, int width, int height, const fs::pat
                      std::to_string(gt[2]) + ", " + std::to_string(gt[4]) +
                      "); only north-up rasters are supported, warp it first (gdalwarp)");
   if (gt[1] <= 0.0 || gt[5] >= 0.0)
-    throw InputError(where + "pixel size (" + std::to_string(gt[1]) + ", " +
-                     std::to_string(gt[5]) +
+    throw InputError(where + "pixel size (" + std::to_string(gt[1]) + ", " + std::to_string(gt[5]) +
                      ") is not north-up (needs width > 0 and height < 0)");
   // Square to 0.1 %: what rounding in a writer can explain; anything more is a different grid.
   if (std::abs(gt[1] + gt[5]) > 1e-3 * gt[1])
@@ -143,18 +141,21 @@ std::vector<double> readBand(GDALRasterBand& band, const fs::path& file) {
   const int w = band.GetXSize(), h = band.GetYSize();
   std::vector<double> data(std::size_t(w) * h);
   CPLErrorReset();
-  if (band.RasterIO(GF_Read, 0, 0, w, h, data.data(), w, h, GDT_Float64, 0, 0, nullptr) !=
-      CE_None)
+  if (band.RasterIO(GF_Read, 0, 0, w, h, data.data(), w, h, GDT_Float64, 0, 0, nullptr) != CE_None)
     throw InputError(file.string() + ": cannot read pixels: " + lastError());
   return data;
 }
 
 GDALResampleAlg toGdal(Resampling how) {
   switch (how) {
-    case Resampling::nearest: return GRA_NearestNeighbour;
-    case Resampling::bilinear: return GRA_Bilinear;
-    case Resampling::cubic: return GRA_Cubic;
-    case Resampling::average: return GRA_Average;
+    case Resampling::nearest:
+      return GRA_NearestNeighbour;
+    case Resampling::bilinear:
+      return GRA_Bilinear;
+    case Resampling::cubic:
+      return GRA_Cubic;
+    case Resampling::average:
+      return GRA_Average;
   }
   return GRA_NearestNeighbour;
 }

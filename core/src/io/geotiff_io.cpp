@@ -86,8 +86,7 @@ TerrainMap readDemRaster(const fs::path& file, const DemReadOptions& options) {
   const std::optional<double> nodata = gdal::noDataOf(band);
   const bool resample =
       options.resolution > 0.0 && !sameResolution(options.resolution, native.resolution());
-  const GridGeometry grid =
-      resample ? resampledGrid(native, options.resolution, file) : native;
+  const GridGeometry grid = resample ? resampledGrid(native, options.resolution, file) : native;
 
   std::vector<double> values;
   if (resample) {
@@ -137,8 +136,8 @@ void writeGeoTiff(const TerrainMap& map, const std::string& layer_name, const fs
     std::vector<float> rows(g.cellCount());
     for (int iy = 0; iy < g.ny(); ++iy)  // ours: south first; GeoTIFF: north first
       std::copy_n(layer.row(g.ny() - 1 - iy), g.nx(), rows.data() + std::size_t(iy) * g.nx());
-    if (band.RasterIO(GF_Write, 0, 0, g.nx(), g.ny(), rows.data(), g.nx(), g.ny(), GDT_Float32,
-                      0, 0, nullptr) != CE_None)
+    if (band.RasterIO(GF_Write, 0, 0, g.nx(), g.ny(), rows.data(), g.nx(), g.ny(), GDT_Float32, 0,
+                      0, nullptr) != CE_None)
       throw InputError(where + "cannot write pixels: " + gdal::lastError());
 
     CPLErrorReset();

@@ -34,8 +34,8 @@ ParamSchema syntheticSchema() {
       integerParam("cells_x", d.cells_x, 1, 32768, "map width in cells (east)"),
       integerParam("cells_y", d.cells_y, 1, 32768, "map height in cells (north)"),
       numberParam("resolution_m", d.resolution_m, "m", 1e-3, 1e3, "cell size"),
-      numberListParam("origin", std::vector<double>{0.0, 0.0}, "m", 2, std::nullopt,
-                      std::nullopt, "world (x, y) of the lower-left corner"),
+      numberListParam("origin", std::vector<double>{0.0, 0.0}, "m", 2, std::nullopt, std::nullopt,
+                      "world (x, y) of the lower-left corner"),
       integerParam("seed", -1, -1, kMaxSeed, "random seed; -1 uses the run's seed"),
       integerParam("octaves", d.octaves, 1, 16, "Perlin octaves summed for the elevation"),
       numberParam("persistence", d.persistence, "1", 0.01, 1.0,
@@ -55,8 +55,8 @@ ParamSchema syntheticSchema() {
       numberParam("obstacle_density", d.obstacle_density, "1", 0.0, 0.5,
                   "fraction of cells covered by obstacles"),
       numberListParam("obstacle_radius_m",
-                      std::vector<double>{d.obstacle_radius_min_m, d.obstacle_radius_max_m}, "m",
-                      2, 0.001, 100.0, "[min, max] radius of the round obstacles"),
+                      std::vector<double>{d.obstacle_radius_min_m, d.obstacle_radius_max_m}, "m", 2,
+                      0.001, 100.0, "[min, max] radius of the round obstacles"),
   };
 }
 
@@ -124,9 +124,8 @@ TerrainMap buildFiles(const ParamValues& v, const fs::path& base, std::uint64_t)
 
   if (const std::string& occ = v.string("occupancy"); !occ.empty()) {
     const TerrainMap grid = readOccupancyMap(resolve(base, occ));
-    map.addFloatLayer(layers::kOccupancy) =
-        resampleLayer(grid.floatLayer(layers::kOccupancy), grid.geometry(), map.geometry(),
-                      Resampling::nearest);
+    map.addFloatLayer(layers::kOccupancy) = resampleLayer(
+        grid.floatLayer(layers::kOccupancy), grid.geometry(), map.geometry(), Resampling::nearest);
   }
   return map;
 }
@@ -147,8 +146,7 @@ ParamValues completed(const ParamValues& given, const ParamSchema& schema) {
   ParamValues out = ParamValues::defaultsOf(schema);
   for (const auto& [name, value] : given.all()) {
     if (!schema.find(name))
-      throw InputError("unknown parameter '" + name + "' (known: " + joined(schema.names()) +
-                       ")");
+      throw InputError("unknown parameter '" + name + "' (known: " + joined(schema.names()) + ")");
     out.set(name, value, given.where(name));
   }
   for (const ParamSpec& spec : schema.specs())

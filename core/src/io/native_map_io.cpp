@@ -68,9 +68,9 @@ class Reader {
 
   void need(std::size_t n, const char* what) const {
     if (n > remaining())
-      throw InputError(file_.string() + ": truncated or corrupt native map: " + what +
-                       " needs " + std::to_string(n) + " bytes at offset " +
-                       std::to_string(pos_) + ", " + std::to_string(remaining()) + " left");
+      throw InputError(file_.string() + ": truncated or corrupt native map: " + what + " needs " +
+                       std::to_string(n) + " bytes at offset " + std::to_string(pos_) + ", " +
+                       std::to_string(remaining()) + " left");
   }
   template <class T>
   T get(const char* what) {

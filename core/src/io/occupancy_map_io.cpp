@@ -131,8 +131,8 @@ OccupancyMapInfo readOccupancyMapInfo(const fs::path& yaml_file) {
   const std::vector<YamlEntry> entries = mappingEntries(root, kWhat, diags);
   yaml_fields::reportUnknownKeys(
       entries,
-      {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"},
-      kWhat, diags);
+      {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"}, kWhat,
+      diags);
   const SourceMark top = root.mark();
   auto find = [&](const char* key, bool required) {
     return yaml_fields::find(entries, key, required, top, kWhat, diags);
@@ -201,9 +201,9 @@ void writeOccupancyMap(const TerrainMap& map, const std::string& layer_name,
     for (int col = 0; col < g.nx(); ++col)
       pgm[header + std::size_t(row) * g.nx() + col] = char(greyOf(in[col]));
   }
-  const std::string yaml = "image: " + image + "\nmode: trinary\nresolution: " +
-                           number(g.resolution()) + "\norigin: [" + number(g.origin().x()) +
-                           ", " + number(g.origin().y()) +
+  const std::string yaml = "image: " + image +
+                           "\nmode: trinary\nresolution: " + number(g.resolution()) +
+                           "\norigin: [" + number(g.origin().x()) + ", " + number(g.origin().y()) +
                            ", 0.0]\nnegate: 0\noccupied_thresh: " + number(kWriteOccupied) +
                            "\nfree_thresh: " + number(kWriteFree) + "\n";
   // The image goes first: a YAML on disk then never names a missing or partial image.

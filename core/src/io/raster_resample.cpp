@@ -28,9 +28,8 @@ gdal::DatasetPtr toMemory(const Layer<T>& src, const GridGeometry& from, T unkno
     for (int ix = 0; ix < from.nx(); ++ix)
       out[ix] = in[ix] == unknown ? std::nan("") : double(in[ix]);
   }
-  if (ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, from.nx(), from.ny(), rows.data(),
-                                     from.nx(), from.ny(), GDT_Float64, 0, 0,
-                                     nullptr) != CE_None)
+  if (ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, from.nx(), from.ny(), rows.data(), from.nx(),
+                                     from.ny(), GDT_Float64, 0, 0, nullptr) != CE_None)
     throw InputError("cannot copy a layer for resampling: " + gdal::lastError());
   return ds;
 }
@@ -39,10 +38,14 @@ gdal::DatasetPtr toMemory(const Layer<T>& src, const GridGeometry& from, T unkno
 
 const char* toString(Resampling r) {
   switch (r) {
-    case Resampling::nearest: return "nearest";
-    case Resampling::bilinear: return "bilinear";
-    case Resampling::cubic: return "cubic";
-    case Resampling::average: return "average";
+    case Resampling::nearest:
+      return "nearest";
+    case Resampling::bilinear:
+      return "bilinear";
+    case Resampling::cubic:
+      return "cubic";
+    case Resampling::average:
+      return "average";
   }
   return "?";
 }
@@ -65,20 +68,19 @@ FloatLayer resampleLayer(const FloatLayer& src, const GridGeometry& from, const 
   gdal::QuietErrors quiet;
   // NaN != NaN, so the `unknown` test never fires for floats; NaN stays NaN by itself.
   gdal::DatasetPtr mem = toMemory(src, from, std::nanf(""));
-  std::vector<double> rows = gdal::warpBand(*mem, 1, gdal::geoTransformOf(from), std::nan(""),
-                                            to, how, "<layer>");
+  std::vector<double> rows =
+      gdal::warpBand(*mem, 1, gdal::geoTransformOf(from), std::nan(""), to, how, "<layer>");
   FloatLayer out(to.nx(), to.ny(), kUnknown);
   gdal::flipRowsInto(rows, to.nx(), to.ny(), out.data().data());
   return out;
 }
 
-LabelLayer resampleLabels(const LabelLayer& src, const GridGeometry& from,
-                          const GridGeometry& to) {
+LabelLayer resampleLabels(const LabelLayer& src, const GridGeometry& from, const GridGeometry& to) {
   requireSize(src.nx(), src.ny(), from, "resampleLabels");
   gdal::QuietErrors quiet;
   gdal::DatasetPtr mem = toMemory<std::int32_t>(src, from, kUnknownLabel);
-  std::vector<double> rows = gdal::warpBand(*mem, 1, gdal::geoTransformOf(from), std::nan(""),
-                                            to, Resampling::nearest, "<labels>");
+  std::vector<double> rows = gdal::warpBand(*mem, 1, gdal::geoTransformOf(from), std::nan(""), to,
+                                            Resampling::nearest, "<labels>");
   LabelLayer out(to.nx(), to.ny());
   out.legend = src.legend;
   for (double& v : rows)

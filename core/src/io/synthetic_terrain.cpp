@@ -121,7 +121,8 @@ void placeObstacles(const SyntheticTerrainParams& p, const GridGeometry& g, Floa
   for (std::size_t n = 0; occupied < target && n < max_discs; ++n) {
     const double x = unitDraw(rng), y = unitDraw(rng), u = unitDraw(rng);
     const Eigen::Vector2d c = g.origin() + Eigen::Vector2d(x * size.x(), y * size.y());
-    const double r = p.obstacle_radius_min_m + u * (p.obstacle_radius_max_m - p.obstacle_radius_min_m);
+    const double r =
+        p.obstacle_radius_min_m + u * (p.obstacle_radius_max_m - p.obstacle_radius_min_m);
     occupied += stampDisc(occ, g, c, r);
   }
 }
@@ -140,8 +141,7 @@ void validateSyntheticTerrainParams(const SyntheticTerrainParams& p) {
   check(std::isfinite(p.amplitude_m) && p.amplitude_m >= 0, "amplitude_m must be >= 0 m");
   check(std::isfinite(p.soil_wavelength_m) && p.soil_wavelength_m > 0,
         "soil_wavelength_m must be > 0 m");
-  check(p.soil_correlation >= -1 && p.soil_correlation <= 1,
-        "soil_correlation must be in [-1, 1]");
+  check(p.soil_correlation >= -1 && p.soil_correlation <= 1, "soil_correlation must be in [-1, 1]");
   check(!p.soil_labels.empty(), "soil_labels must name at least one label");
   check(std::set<std::string>(p.soil_labels.begin(), p.soil_labels.end()).size() ==
             p.soil_labels.size(),
@@ -177,8 +177,7 @@ TerrainMap generateSyntheticTerrain(const SyntheticTerrainParams& p) {
 
   // Soil patches are smoother than the ground: three octaves are enough for their outlines.
   std::vector<float> soil = sampleField(
-      perlin(streamSeed(p.seed, 1), std::min(p.octaves, 3), p.persistence, p.soil_wavelength_m),
-      g);
+      perlin(streamSeed(p.seed, 1), std::min(p.octaves, 3), p.persistence, p.soil_wavelength_m), g);
   if (p.soil_correlation != 0.0) {
     const double a = p.soil_correlation, b = std::sqrt(1.0 - a * a);
     for (std::size_t c = 0; c < soil.size(); ++c) soil[c] = float(a * terrain[c] + b * soil[c]);

@@ -64,18 +64,16 @@ std::optional<std::vector<double>> numberList(const YamlEntry& e, std::size_t si
   return out;
 }
 
-void reportUnknownKeys(const std::vector<YamlEntry>& entries,
-                       const std::vector<std::string>& known, const std::string& what,
-                       Diagnostics& diags) {
+void reportUnknownKeys(const std::vector<YamlEntry>& entries, const std::vector<std::string>& known,
+                       const std::string& what, Diagnostics& diags) {
   for (const YamlEntry& e : entries)
     if (std::find(known.begin(), known.end(), e.key) == known.end())
       diags.error(e.key_mark,
                   "unknown key '" + e.key + "' in " + what + " (known: " + joined(known) + ")");
 }
 
-const YamlEntry* find(const std::vector<YamlEntry>& entries, const std::string& key,
-                      bool required, const SourceMark& where, const std::string& what,
-                      Diagnostics& diags) {
+const YamlEntry* find(const std::vector<YamlEntry>& entries, const std::string& key, bool required,
+                      const SourceMark& where, const std::string& what, Diagnostics& diags) {
   for (const YamlEntry& e : entries)
     if (e.key == key) return &e;
   if (required) diags.error(where, what + " is missing the required key '" + key + "'");

@@ -22,13 +22,11 @@ std::optional<std::vector<double>> numberList(const YamlEntry& e, std::size_t si
                                               Diagnostics& diags);
 
 // Reports every entry whose key is not in `known`, naming the known keys.
-void reportUnknownKeys(const std::vector<YamlEntry>& entries,
-                       const std::vector<std::string>& known, const std::string& what,
-                       Diagnostics& diags);
+void reportUnknownKeys(const std::vector<YamlEntry>& entries, const std::vector<std::string>& known,
+                       const std::string& what, Diagnostics& diags);
 
 // The entry with `key`, or nullptr (and, when `required`, a diagnostic at `where`).
-const YamlEntry* find(const std::vector<YamlEntry>& entries, const std::string& key,
-                      bool required, const SourceMark& where, const std::string& what,
-                      Diagnostics& diags);
+const YamlEntry* find(const std::vector<YamlEntry>& entries, const std::string& key, bool required,
+                      const SourceMark& where, const std::string& what, Diagnostics& diags);
 
 }  // namespace tp::yaml_fields

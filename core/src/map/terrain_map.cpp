@@ -61,13 +61,13 @@ void TerrainMap::removeLayer(const std::string& name) {
   dirty_.erase(name);
 }
 
-float TerrainMap::sampleBilinear(const std::string& layer, const Eigen::Vector2d& p) const {
+double TerrainMap::sampleBilinear(const std::string& layer, const Eigen::Vector2d& p) const {
   return sampleBilinear(floatLayer(layer), geometry_, p);
 }
 
-float TerrainMap::sampleBilinear(const FloatLayer& layer, const GridGeometry& g,
-                                 const Eigen::Vector2d& p) {
-  if (!p.allFinite() || !g.containsWorld(p)) return kUnknown;
+double TerrainMap::sampleBilinear(const FloatLayer& layer, const GridGeometry& g,
+                                  const Eigen::Vector2d& p) {
+  if (!p.allFinite() || !g.containsWorld(p)) return NAN;
   // Continuous index relative to cell centres; held constant in the outer half cell.
   const double u = std::clamp((p.x() - g.origin().x()) / g.resolution() - 0.5, 0.0, g.nx() - 1.0);
   const double v = std::clamp((p.y() - g.origin().y()) / g.resolution() - 0.5, 0.0, g.ny() - 1.0);
@@ -75,7 +75,7 @@ float TerrainMap::sampleBilinear(const FloatLayer& layer, const GridGeometry& g,
   const int i1 = std::min(i0 + 1, g.nx() - 1), j1 = std::min(j0 + 1, g.ny() - 1);
   const double fu = u - i0, fv = v - j0;
   const double h00 = layer(i0, j0), h10 = layer(i1, j0), h01 = layer(i0, j1), h11 = layer(i1, j1);
-  return float((h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv);
+  return (h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv;
 }
 
 void TerrainMap::markDirty(const std::string& layer, const CellRegion& region) {

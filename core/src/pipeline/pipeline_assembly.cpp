@@ -10,6 +10,7 @@ PluginContext contextFor(const PipelineConfig& config, const PluginSlot& slot) {
   c.params = slot.params;
   c.vehicle = config.vehicle;
   c.seed = config.seed;
+  c.config_dir = config.file.parent_path();
   return c;
 }
 
@@ -38,10 +39,14 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   AssembledPipeline p;
   p.map = std::make_unique<TerrainMap>(buildMap(config.map, config.seed));
   std::vector<CostTermInstance> terms;
-  for (const auto& slot : config.cost_terms)
-    terms.push_back({slot.name, slot.weight,
-                     makePlugin<CostTerm>(registry, slot, contextFor(config, slot))});
-  p.cost_model = CostModel(std::move(terms), *p.map);
+  for (const auto& slot : config.cost_terms) {
+    auto term = makePlugin<CostTerm>(registry, slot, contextFor(config, slot));
+    const double fuse = slot.fuse_weight.value_or(term->layers().fuse_weight);
+    terms.push_back({slot.name, slot.weight, fuse, std::move(term)});
+  }
+  const FusionParams fusion{config.cost_model.number("c_high"),
+                            config.cost_model.number("unknown_cost")};
+  p.cost_model = CostModel(std::move(terms), *p.map, fusion);
   if (config.primitives)
     p.primitives = makePlugin<PrimitiveSet>(registry, *config.primitives,
                                             contextFor(config, *config.primitives));

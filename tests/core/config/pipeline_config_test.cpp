@@ -30,7 +30,7 @@ TEST(PipelineConfig, LoadsAValidConfig) {
   ASSERT_TRUE(c.start && c.goal);
   EXPECT_DOUBLE_EQ(c.goal->y, 12.0);
   EXPECT_EQ(c.map.type, "synthetic");
-  EXPECT_EQ(c.cost_model.string("soil_estimate"), "ucb");
+  EXPECT_EQ(c.cost_model.integer("quadrature_order"), 3);
 }
 
 TEST(PipelineConfig, UnknownKeyIsReportedWithLineColumnAndSuggestion) {
@@ -95,7 +95,7 @@ TEST(PipelineConfig, UnknownPluginTypeListsTheKnownOnes) {
   text.replace(text.find("type: slope"), 11, "type: slop");
   EXPECT_THAT(configErrors(dir, text),
               HasSubstr("config.yaml:8:11: cost_terms[0]: unknown cost_term type 'slop' (known "
-                        "cost_term types: slope); did you mean 'slope'?"));
+                        "cost_term types: attitude, slope, soil_bekker); did you mean 'slope'?"));
 }
 
 TEST(PipelineConfig, UnknownGlobalPlannerSaysThereAreNoneYet) {
@@ -168,9 +168,11 @@ TEST(PipelineConfig, DuplicateKeyIsAnError) {
 
 TEST(PipelineConfig, ChoiceParameterSuggestsTheClosestChoice) {
   TempDir dir;
-  EXPECT_THAT(configErrors(dir, valid() + "cost_model: {soil_estimate: ubc}\n"),
-              HasSubstr("cost_model.soil_estimate: 'ubc' is not allowed; one of: ucb, mean; did "
-                        "you mean 'ucb'?"));
+  std::string text = valid();
+  text.replace(0, text.find('\n'), "vehicle: {include: vehicles/test.yaml, drive: diferential}");
+  EXPECT_THAT(configErrors(dir, text),
+              HasSubstr("vehicle.drive: 'diferential' is not allowed; one of: differential, "
+                        "ackermann; did you mean 'differential'?"));
 }
 
 TEST(PipelineConfig, AckermannTurningRadiusIsDerivedAndCrossChecked) {

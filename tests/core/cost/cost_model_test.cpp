@@ -15,15 +15,17 @@ class CostModelTest : public ::testing::Test {
   void SetUp() override { registry_.addDirectory(test::fixturePluginDir("layers")); }
 
   CostTermInstance term(const std::string& name, std::vector<std::string> reads,
-                        std::vector<std::string> writes, int reach = 0) {
+                        std::vector<std::string> writes, int reach = 0,
+                        std::string cost = "", double fuse_weight = 1.0) {
     PluginContext c;
     c.instance_name = name;
     c.params.set("reads", reads);
     c.params.set("writes", writes);
     c.params.set("reach", std::int64_t(reach));
+    c.params.set("cost", cost);
     auto t = registry_.create<CostTerm>("fixture_layers");
     t->configure(c);
-    return {name, 1.0, t};
+    return {name, 1.0, fuse_weight, t};
   }
 
   static TerrainMap map() {
@@ -100,6 +102,30 @@ TEST_F(CostModelTest, AnUpdateAtTheBorderIsClipped) {
   CostModel model({term("a", {"elevation"}, {"a"}, 3)}, m);
   m.markDirty("elevation", CellRegion::cell({0, 19}));
   EXPECT_EQ(model.update(m).at("a"), (CellRegion{0, 16, 4, 20}));
+}
+
+TEST_F(CostModelTest, FusesWeightedCostsObstaclesAndTheHighCostLimit) {
+  TerrainMap m = map();
+  auto& occupancy = m.addFloatLayer(layers::kOccupancy, 0.0f);
+  occupancy(3, 3) = 1.0f;
+  m.floatLayer("elevation")(5, 5) = 0.4f;  // a = 1.4 there, 1 elsewhere
+  m.floatLayer("elevation")(6, 6) = kUnknown;
+  CostModel model({term("a", {"elevation"}, {"a"}, 0, "a", 0.5)}, m, FusionParams{0.65, 0.3});
+  model.updateAll(m);
+  const auto& total = m.floatLayer(layers::kCTotal);
+  const auto& lethal = m.floatLayer(kLethalLayer);
+  EXPECT_FLOAT_EQ(total(0, 0), 0.5f);
+  EXPECT_EQ(lethal(0, 0), 0.0f);
+  EXPECT_FLOAT_EQ(total(5, 5), 0.7f);
+  EXPECT_EQ(lethal(5, 5), 1.0f);  // 0.7 >= c_high 0.65
+  EXPECT_TRUE(std::isinf(total(3, 3)));
+  EXPECT_EQ(lethal(3, 3), 1.0f);
+  // A new obstacle alone (no term input changed) is fused too.
+  occupancy(10, 10) = 1.0f;
+  m.markDirty(layers::kOccupancy, CellRegion::cell({10, 10}));
+  const auto changed = model.update(m);
+  EXPECT_EQ(changed.at(kLethalLayer), CellRegion::cell({10, 10}));
+  EXPECT_EQ(lethal(10, 10), 1.0f);
 }
 
 }  // namespace

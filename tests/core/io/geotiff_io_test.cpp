@@ -20,8 +20,8 @@ fs::path demDir() {
   return data.empty() ? fs::path{} : data / "dem";
 }
 
-#define REQUIRE_DEM_DATA()                                                              \
-  if (demDir().empty() || !fs::exists(demDir()))                                       \
+#define REQUIRE_DEM_DATA()                       \
+  if (demDir().empty() || !fs::exists(demDir())) \
   GTEST_SKIP() << "shared data not found (set TP_SHARED_DATA or check out ../shared/data)"
 
 // Values with a pattern that shows any flip or shift, and a few unknown cells.
@@ -31,7 +31,7 @@ TerrainMap patternMap(const GridGeometry& g, const std::string& crs) {
   FloatLayer& h = map.addFloatLayer(layers::kElevation);
   for (int iy = 0; iy < g.ny(); ++iy)
     for (int ix = 0; ix < g.nx(); ++ix) h(ix, iy) = float(100.0 + ix + 1000.0 * iy + 0.25);
-  h(3, 4) = kUnknown;
+  h(1, 2) = kUnknown;
   h(0, g.ny() - 1) = kUnknown;
   return map;
 }
@@ -82,8 +82,11 @@ TEST(GeoTiff, FileRowZeroIsNorth) {
   EXPECT_DOUBLE_EQ(gt[0], 10.0);
   EXPECT_DOUBLE_EQ(gt[3], 28.0);  // the top edge: 20 + 4 * 2
   float top_left = 0, bottom_left = 0;
-  ds->GetRasterBand(1)->RasterIO(GF_Read, 1, 0, 1, 1, &top_left, 1, 1, GDT_Float32, 0, 0);
-  ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 3, 1, 1, &bottom_left, 1, 1, GDT_Float32, 0, 0);
+  ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Read, 1, 0, 1, 1, &top_left, 1, 1, GDT_Float32, 0, 0),
+            CE_None);
+  ASSERT_EQ(
+      ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 3, 1, 1, &bottom_left, 1, 1, GDT_Float32, 0, 0),
+      CE_None);
   GDALClose(ds);
   EXPECT_EQ(top_left, map.floatLayer(layers::kElevation)(1, 3));
   EXPECT_EQ(bottom_left, map.floatLayer(layers::kElevation)(0, 0));
@@ -135,7 +138,8 @@ TEST(GeoTiff, ResamplingNeverBlendsNoDataIntoValues) {
   const fs::path file = demDir() / "small_dem_3m_merged.tif";
   DemReadOptions o;
   o.z_scale = 0.01;
-  const auto& native = readDemRaster(file, o).floatLayer(layers::kElevation).data();
+  const TerrainMap native_map = readDemRaster(file, o);
+  const auto& native = native_map.floatLayer(layers::kElevation).data();
   float lo = INFINITY, hi = -INFINITY;
   for (float v : native)
     if (!std::isnan(v)) lo = std::min(lo, v), hi = std::max(hi, v);
@@ -167,14 +171,14 @@ TEST(GeoTiff, ReadsEsriAsciiGrid) {
   EXPECT_EQ(g.nx(), 43);
   EXPECT_EQ(g.ny(), 89);
   EXPECT_DOUBLE_EQ(g.resolution(), 3.0);
-  EXPECT_DOUBLE_EQ(g.origin().x(), 559705.0);  // xllcorner
+  EXPECT_DOUBLE_EQ(g.origin().x(), 559705.0);   // xllcorner
   EXPECT_DOUBLE_EQ(g.origin().y(), 4380220.0);  // yllcorner
   const auto& h = map.floatLayer(layers::kElevation).data();
   const auto known = std::count_if(h.begin(), h.end(), [](float v) { return !std::isnan(v); });
   EXPECT_GT(known, 1000);
   EXPECT_LT(std::size_t(known), h.size());  // the nodata=0 border is unknown
-  for (float v : h)
-    if (!std::isnan(v)) EXPECT_GT(v, 1000.0f);  // Colorado plains: no stray zero
+  const auto stray = std::count_if(h.begin(), h.end(), [](float v) { return v < 1000.0f; });
+  EXPECT_EQ(stray, 0);  // Colorado plains, 1000+ m: no nodata zero slipped through
 }
 
 TEST(GeoTiff, MissingAndCorruptFilesNameTheFile) {

@@ -63,13 +63,14 @@ TEST(LabelRaster, PngPlacedByTheLegendIsResampledNearest) {
   GDALDataset* mem =
       GetGDALDriverManager()->GetDriverByName("MEM")->Create("", 2, 2, 1, GDT_Byte, nullptr);
   unsigned char px[4] = {1, 2, 2, 1};  // top row first
-  mem->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 2, 2, px, 2, 2, GDT_Byte, 0, 0);
+  ASSERT_EQ(mem->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 2, 2, px, 2, 2, GDT_Byte, 0, 0),
+            CE_None);
   GDALDataset* png = GetGDALDriverManager()->GetDriverByName("PNG")->CreateCopy(
       (dir / "soil.png").c_str(), mem, FALSE, nullptr, nullptr, nullptr);
   GDALClose(png);
   GDALClose(mem);
-  const LabelLegend legend = readLabelLegend(dir.write(
-      "legend.yaml", "labels: {1: grass, 2: loam}\norigin: [10, 20]\nresolution: 1.0\n"));
+  const LabelLegend legend = readLabelLegend(
+      dir.write("legend.yaml", "labels: {1: grass, 2: loam}\norigin: [10, 20]\nresolution: 1.0\n"));
   const GridGeometry g({10.0, 20.0}, 0.5, 5, 4);
   const LabelLayer l = readLabelRaster(dir / "soil.png", legend, g);
   for (int iy = 0; iy < 4; ++iy)
@@ -81,6 +82,9 @@ TEST(LabelRaster, PngPlacedByTheLegendIsResampledNearest) {
   for (int iy = 0; iy < 4; ++iy) EXPECT_EQ(l(4, iy), kUnknownLabel);  // beyond the raster
 }
 
+// Class names for raster values (built with append: GCC 12 warns falsely on "c" + string).
+std::string name(int value) { return std::string("c").append(std::to_string(value)); }
+
 TEST(LabelRaster, GeoTiffLabelsKeepTheirGeoreference) {
   test::TempDir dir;
   TerrainMap src(GridGeometry({100.0, 200.0}, 2.0, 3, 3));
@@ -89,9 +93,8 @@ TEST(LabelRaster, GeoTiffLabelsKeepTheirGeoreference) {
     for (int ix = 0; ix < 3; ++ix) v(ix, iy) = float(10 * iy + ix);  // 0..22
   writeGeoTiff(src, "labels", dir / "labels.tif");
   std::string yaml = "labels:\n";
-  for (int iy = 0; iy < 3; ++iy)
-    for (int ix = 0; ix < 3; ++ix)
-      yaml += "  " + std::to_string(10 * iy + ix) + ": c" + std::to_string(10 * iy + ix) + "\n";
+  for (int v : {0, 1, 2, 10, 11, 12, 20, 21, 22})
+    yaml += "  " + std::to_string(v) + ": " + name(v) + "\n";
   const LabelLegend legend = readLabelLegend(dir.write("legend.yaml", yaml));
   const GridGeometry target({101.0, 201.0}, 1.0, 4, 4);
   const LabelLayer l = readLabelRaster(dir / "labels.tif", legend, target);
@@ -99,7 +102,7 @@ TEST(LabelRaster, GeoTiffLabelsKeepTheirGeoreference) {
     for (int ix = 0; ix < 4; ++ix) {
       const Eigen::Vector2d c = target.cellCenter({ix, iy});
       const int sx = int((c.x() - 100.0) / 2.0), sy = int((c.y() - 200.0) / 2.0);
-      EXPECT_EQ(l.legend[l(ix, iy)], "c" + std::to_string(10 * sy + sx));
+      EXPECT_EQ(l.legend[l(ix, iy)], name(10 * sy + sx));
     }
 }
 
@@ -108,7 +111,9 @@ TEST(LabelRaster, ValueMissingFromTheLegendNamesValuePixelAndFile) {
   const LabelLegend legend = readLabelLegend(dir.write("legend.yaml", "labels: {0: sand}\n"));
   test::writeBytes(dir / "soil.pgm", test::pgm(3, 2, {0, 0, 0, 0, 0, 5}));
   expectInputError(
-      [&] { readLabelRaster(dir / "soil.pgm", legend, GridGeometry({0, 0}, 1.0, 3, 2)); },
+      [&] {
+        readLabelRaster(dir / "soil.pgm", legend, GridGeometry({0, 0}, 1.0, 3, 2));
+      },
       {"soil.pgm", "value 5", "pixel (2, 1)", "legend.yaml"});
 }
 
@@ -117,10 +122,14 @@ TEST(LabelRaster, UnplaceableRasterAndMissingFileAreInputErrors) {
   const LabelLegend legend = readLabelLegend(dir.write("legend.yaml", "labels: {0: sand}\n"));
   test::writeBytes(dir / "soil.pgm", test::pgm(3, 2, {0, 0, 0, 0, 0, 0}));
   expectInputError(
-      [&] { readLabelRaster(dir / "soil.pgm", legend, GridGeometry({0, 0}, 1.0, 4, 4)); },
+      [&] {
+        readLabelRaster(dir / "soil.pgm", legend, GridGeometry({0, 0}, 1.0, 4, 4));
+      },
       {"soil.pgm", "no georeference", "legend.yaml"});
   expectInputError(
-      [&] { readLabelRaster(dir / "gone.png", legend, GridGeometry({0, 0}, 1.0, 4, 4)); },
+      [&] {
+        readLabelRaster(dir / "gone.png", legend, GridGeometry({0, 0}, 1.0, 4, 4));
+      },
       {"gone.png"});
 }
 

@@ -26,8 +26,9 @@ TEST(MapSource, TypesAreListedWithDocumentedParameters) {
     EXPECT_FALSE(t.summary.empty()) << t.type;
     for (const ParamSpec& p : t.schema.specs()) {
       EXPECT_FALSE(p.doc.empty()) << t.type << "." << p.name;
-      if (p.type == ParamType::number || p.type == ParamType::number_list)
+      if (p.type == ParamType::number || p.type == ParamType::number_list) {
         EXPECT_FALSE(p.unit.empty()) << t.type << "." << p.name;
+      }
     }
   }
   EXPECT_EQ(findMapSourceType("nope"), nullptr);

@@ -59,8 +59,7 @@ TEST(NativeMap, RoundTripIsExact) {
     EXPECT_TRUE(sameBytes(back.floatLayer(name).data(), map.floatLayer(name).data())) << name;
   EXPECT_TRUE(sameBytes(back.labelLayer(layers::kSoilLabel).data(),
                         map.labelLayer(layers::kSoilLabel).data()));
-  EXPECT_EQ(back.labelLayer(layers::kSoilLabel).legend,
-            map.labelLayer(layers::kSoilLabel).legend);
+  EXPECT_EQ(back.labelLayer(layers::kSoilLabel).legend, map.labelLayer(layers::kSoilLabel).legend);
 }
 
 TEST(NativeMap, HeaderLayoutIsAsDocumented) {
@@ -69,10 +68,10 @@ TEST(NativeMap, HeaderLayoutIsAsDocumented) {
   const std::string b = test::readBytes(dir / "map.tpmap");
   EXPECT_EQ(b.substr(0, 8), std::string("\x89TPMAP\r\n"));
   EXPECT_EQ(std::uint8_t(b[8]), kNativeMapVersion);  // u32 LE version
-  EXPECT_EQ(std::uint8_t(b[12]), 7);                  // nx
-  EXPECT_EQ(std::uint8_t(b[16]), 5);                  // ny
-  EXPECT_EQ(std::uint8_t(b[20]), 2);                  // float layers
-  EXPECT_EQ(std::uint8_t(b[24]), 1);                  // label layers
+  EXPECT_EQ(std::uint8_t(b[12]), 7);                 // nx
+  EXPECT_EQ(std::uint8_t(b[16]), 5);                 // ny
+  EXPECT_EQ(std::uint8_t(b[20]), 2);                 // float layers
+  EXPECT_EQ(std::uint8_t(b[24]), 1);                 // label layers
 }
 
 TEST(NativeMap, TruncationAndCorruptionAreDetected) {
@@ -80,8 +79,8 @@ TEST(NativeMap, TruncationAndCorruptionAreDetected) {
   writeNativeMap(sampleMap(), dir / "map.tpmap");
   const std::string good = test::readBytes(dir / "map.tpmap");
   const fs::path bad = dir / "bad.tpmap";
-  for (std::size_t len : {std::size_t(0), std::size_t(5), std::size_t(40), good.size() / 2,
-                          good.size() - 1}) {
+  for (std::size_t len :
+       {std::size_t(0), std::size_t(5), std::size_t(40), good.size() / 2, good.size() - 1}) {
     SCOPED_TRACE(len);
     test::writeBytes(bad, good.substr(0, len));
     expectInputError([&] { readNativeMap(bad); }, {"bad.tpmap"});
@@ -106,10 +105,10 @@ TEST(NativeMap, HugeSizeFieldsBehindAValidCrcAllocateNothing) {
     std::uint32_t value;
     const char* why;
   };
-  for (const Case& c : {Case{12, 0x7FFFFFFF, "nx"}, Case{16, 0x40000000, "ny"},
-                        Case{20, 0xFFFFFFFF, "float layer count"},
-                        Case{28, 0xFFFFFFF0, "CRS length"}, Case{12, 0, "zero nx"},
-                        Case{8, 2, "version"}}) {
+  for (const Case& c :
+       {Case{12, 0x7FFFFFFF, "nx"}, Case{16, 0x40000000, "ny"},
+        Case{20, 0xFFFFFFFF, "float layer count"}, Case{28, 0xFFFFFFF0, "CRS length"},
+        Case{12, 0, "zero nx"}, Case{8, 2, "version"}}) {
     SCOPED_TRACE(c.why);
     std::string b = good;
     putU32(b, c.offset, c.value);

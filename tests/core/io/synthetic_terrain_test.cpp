@@ -53,12 +53,13 @@ TEST(SyntheticTerrain, SameSeedSameBytesOtherSeedOtherMap) {
 
 TEST(SyntheticTerrain, OutputIsPinnedForASeed) {
   // Changing this value changes every benchmark world: only do it on purpose.
-  EXPECT_EQ(fingerprint(generateSyntheticTerrain(smallWorld(7))), 0u);
+  EXPECT_EQ(fingerprint(generateSyntheticTerrain(smallWorld(7))), 1299485458u);
 }
 
 TEST(SyntheticTerrain, ElevationIsAPlausibleSurface) {
   const SyntheticTerrainParams p = smallWorld(1);
-  const auto& h = generateSyntheticTerrain(p).floatLayer(layers::kElevation).data();
+  const TerrainMap m = generateSyntheticTerrain(p);
+  const auto& h = m.floatLayer(layers::kElevation).data();
   const auto [lo, hi] = std::minmax_element(h.begin(), h.end());
   EXPECT_GT(*hi - *lo, 0.5 * p.amplitude_m);
   EXPECT_LT(*hi, 2.0 * p.amplitude_m);
@@ -88,7 +89,8 @@ TEST(SyntheticTerrain, ObstacleDensityIsAsConfigured) {
   for (double density : {0.0, 0.02, 0.06}) {
     SyntheticTerrainParams p = smallWorld(9);
     p.obstacle_density = density;
-    const auto& occ = generateSyntheticTerrain(p).floatLayer(layers::kOccupancy).data();
+    const TerrainMap m = generateSyntheticTerrain(p);
+    const auto& occ = m.floatLayer(layers::kOccupancy).data();
     const auto occupied = std::count(occ.begin(), occ.end(), 1.0f);
     EXPECT_EQ(occupied + std::count(occ.begin(), occ.end(), 0.0f), std::ptrdiff_t(occ.size()));
     EXPECT_NEAR(double(occupied) / double(occ.size()), density, 0.002);

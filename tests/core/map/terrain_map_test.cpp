@@ -54,7 +54,7 @@ TEST(TerrainMap, UnknownStaysUnknown) {
   auto& h = map.addFloatLayer("elevation", 1.0f);
   h(1, 1) = kUnknown;
   EXPECT_TRUE(std::isnan(map.sampleBilinear("elevation", {1.9, 1.9})));
-  EXPECT_FLOAT_EQ(map.sampleBilinear("elevation", {3.5, 3.5}), 1.0f);
+  EXPECT_DOUBLE_EQ(map.sampleBilinear("elevation", {3.5, 3.5}), 1.0);
   EXPECT_TRUE(std::isnan(map.sampleBilinear("elevation", {4.5, 1.0})));  // off the map
 }
 

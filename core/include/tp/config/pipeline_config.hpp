@@ -22,6 +22,7 @@ struct PluginSlot {
   std::string type;
   std::string name;     // instance name; defaults to the type
   double weight = 1.0;  // lambda of a cost term in J(e); unused for other kinds
+  std::optional<double> fuse_weight;  // overrides the term's declared factor in c_total
   ParamValues params;   // validated against the plugin's schema
   SourceMark where;
 };
@@ -34,7 +35,7 @@ struct PipelineConfig {
   Vehicle vehicle;
   ParamValues vehicle_params;
   MapSourceSpec map;
-  ParamValues cost_model;  // alpha_fuse, c_high, soil_estimate
+  ParamValues cost_model;  // c_high, unknown_cost, quadrature_order, sample_step_m
   std::vector<PluginSlot> cost_terms;
   std::optional<PluginSlot> primitives;
   std::optional<PluginSlot> global_planner;

@@ -15,10 +15,10 @@ namespace tp {
 
 // The `map:` section of a pipeline config after validation.
 struct MapSourceSpec {
-  std::string type;                  // "synthetic", "files", "native"
-  ParamValues params;                // validated against the type's schema
-  SourceMark where;                  // the section, for later errors
-  std::filesystem::path base_dir;    // relative file names are resolved against this
+  std::string type;                // "synthetic", "files", "native"
+  ParamValues params;              // validated against the type's schema
+  SourceMark where;                // the section, for later errors
+  std::filesystem::path base_dir;  // relative file names are resolved against this
 };
 
 // A built-in way to obtain a TerrainMap. Map sources are core, not plugins: every host needs

@@ -19,8 +19,8 @@ enum class OccupancyMode {
 // (required); negate (0), occupied_thresh (0.65), free_thresh (0.196), mode (trinary).
 struct OccupancyMapInfo {
   std::filesystem::path yaml_file;
-  std::filesystem::path image;  // resolved against the YAML file's directory
-  double resolution = 0.05;     // [m]
+  std::filesystem::path image;       // resolved against the YAML file's directory
+  double resolution = 0.05;          // [m]
   Eigen::Vector2d origin{0.0, 0.0};  // world (x, y) [m] of the image's lower-left corner
   bool negate = false;
   double occupied_thresh = 0.65;

@@ -24,7 +24,6 @@ FloatLayer resampleLayer(const FloatLayer& src, const GridGeometry& from, const 
                          Resampling how);
 // Labels are categories, so there is only one sensible way: nearest. Cells outside `from`
 // become kUnknownLabel; the legend is kept.
-LabelLayer resampleLabels(const LabelLayer& src, const GridGeometry& from,
-                          const GridGeometry& to);
+LabelLayer resampleLabels(const LabelLayer& src, const GridGeometry& from, const GridGeometry& to);
 
 }  // namespace tp

@@ -31,8 +31,7 @@ struct SyntheticTerrainParams {
   // at quantiles, so that label i covers soil_fractions[i] of the map; labels are listed from
   // the lowest field values up. soil_correlation mixes the elevation field in: 0 independent,
   // 1 the soil follows elevation (the first label in the valleys), -1 the reverse.
-  std::vector<std::string> soil_labels{"pavement", "gravel", "wood_chips",
-                                       "loam",     "grass",  "sand"};
+  std::vector<std::string> soil_labels{"pavement", "gravel", "wood_chips", "loam", "grass", "sand"};
   std::vector<double> soil_fractions{0.1, 0.15, 0.1, 0.25, 0.25, 0.15};
   double soil_wavelength_m = 15.0;
   double soil_correlation = 0.0;

@@ -50,9 +50,10 @@ class TerrainMap {
 
   // Bilinear interpolation between cell centres; inside the outer half cell the edge value is
   // held. NaN off the map or where a contributing cell is NaN (unknown stays unknown).
-  float sampleBilinear(const std::string& layer, const Eigen::Vector2d& p) const;
-  static float sampleBilinear(const FloatLayer& layer, const GridGeometry& g,
-                              const Eigen::Vector2d& p);
+  // Interpolated in double: a float result would cost 1e-7 of relative slope precision.
+  double sampleBilinear(const std::string& layer, const Eigen::Vector2d& p) const;
+  static double sampleBilinear(const FloatLayer& layer, const GridGeometry& g,
+                               const Eigen::Vector2d& p);
 
   // Dirty regions: what changed since a consumer last cleared it.
   void markDirty(const std::string& layer, const CellRegion& region);

@@ -16,6 +16,8 @@ struct CostTermLayers {
   std::vector<std::string> reads;
   std::vector<std::string> writes;
   std::string lethal;  // layer (1 = lethal, 0 = not) this term writes its hard test to; "" none
+  std::string cost;    // layer whose value enters J(e) (times the term's weight) and c_total
+  double fuse_weight = 1.0;  // its factor in c_total (alpha_fuse = 1.5 for slope, SPEC §3)
 };
 
 // The result of a heading-dependent term (attitude) at one pose.
@@ -38,6 +40,10 @@ class CostTerm {
   virtual int reach() const { return 0; }
   // Recompute every layer in writes() over `region` (already clipped to the map).
   virtual void update(TerrainMap& map, const CellRegion& region) = 0;
+
+  // Problems worth telling the user that are not errors (e.g. sinkage outside the model's
+  // small-sinkage range). The host prints them once after an update.
+  virtual std::vector<std::string> warnings() const { return {}; }
 
   // Heading-dependent terms are evaluated per pose by the edge evaluator, not as a raster.
   virtual bool isPoseTerm() const { return false; }

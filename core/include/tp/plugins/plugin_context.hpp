@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "tp/params/param_values.hpp"
@@ -19,6 +20,9 @@ struct PluginContext {
   ParamValues params;
   Vehicle vehicle;
   std::uint64_t seed = 0;
+  // Directory of the config file that configured the plugin: relative file parameters (a soil
+  // table, a primitive file) resolve against it.
+  std::filesystem::path config_dir;
 };
 
 // Planners and repairers also see the map, the primitive set and the edge evaluator they share

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tp/cost/body_collision.hpp"
+#include "tp/cost/cost_model.hpp"
+#include "tp/cost/vehicle_footprint.hpp"
+#include "tp/plugins/primitive_set.hpp"
+#include "tp/vehicle.hpp"
+
+namespace tp {
+
+// The cost of one edge, or the first reason it may not be driven.
+struct EdgeEvaluation {
+  bool admissible = true;
+  double cost = 0.0;    // J(e); +inf when inadmissible
+  double length = 0.0;  // |arc length|
+  std::string check;    // what rejected it: "map", "lethal", "collision" or a pose term's name
+  std::string reason;
+  std::optional<CellIndex> cell;  // the cell at fault, where there is one
+  double at_s = 0.0;              // arc length at which it was rejected
+};
+
+struct EdgeEvaluatorParams {
+  int quadrature_order = 3;  // Gauss-Legendre points per sub-interval
+  double sample_step = 0.0;  // footprint checks every this many metres; 0 = half a cell
+};
+
+// The one interface through which every planner prices and checks motion (SPEC §3):
+//   J(e) = integral over e of [1 + sum_t lambda_t c_t + sum_p lambda_p C_p(pose)] ds
+// with raster terms c_t constant per cell, integrated exactly on sub-intervals split where the
+// path crosses a cell boundary, and pose terms C_p (attitude) by m-point Gauss-Legendre on each
+// sub-interval; J >= length always, which keeps the Euclidean heuristic admissible.
+// Admissible when every pose stays on the map, no cell of the conservative footprint is lethal
+// (terrain), the body box does not collide with an obstacle (FCL narrow phase, only when the
+// footprint touches an occupied cell), and no pose term says lethal.
+class EdgeEvaluator {
+ public:
+  EdgeEvaluator(const TerrainMap& map, const CostModel& model, const Vehicle& vehicle,
+                EdgeEvaluatorParams params = {});
+
+  EdgeEvaluation evaluate(const Primitive& primitive) const;
+  // Admissibility of one pose (reason filled when it is not).
+  EdgeEvaluation checkPose(const Pose2& pose) const;
+  // Call after CostModel::update with what it returned (obstacles feed the FCL octree).
+  void onMapChanged(const std::map<std::string, CellRegion>& changed);
+
+  const TerrainMap& map() const { return *map_; }
+
+ private:
+  struct RasterTerm {
+    const FloatLayer* layer;
+    double weight;
+  };
+  struct PoseTerm {
+    const CostTerm* term;
+    std::string name;
+    double weight;
+  };
+  double rasterIntegrand(CellIndex c) const;
+  double poseIntegrand(const Pose2& p, EdgeEvaluation& out, double s) const;
+  void integrateSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
+                        EdgeEvaluation& out) const;
+  void checkSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
+                    EdgeEvaluation& out) const;
+  bool footprintClear(const Pose2& p, EdgeEvaluation& out, double s) const;
+
+  const TerrainMap* map_;
+  const CostModel* model_;
+  EdgeEvaluatorParams params_;
+  double unknown_cost_ = 0.0;
+  std::vector<RasterTerm> raster_;
+  std::vector<PoseTerm> pose_terms_;
+  const FloatLayer* lethal_ = nullptr;
+  const FloatLayer* occupancy_ = nullptr;
+  FootprintTable footprint_;
+  BodyCollisionChecker body_;
+  std::vector<double> gl_nodes_, gl_weights_;  // on [0, 1]
+};
+
+}  // namespace tp

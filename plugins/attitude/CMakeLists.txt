@@ -1,0 +1,5 @@
+add_library(tp_attitude_model STATIC wheel_contact_attitude.cpp)
+target_include_directories(tp_attitude_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tp_attitude_model PUBLIC tp_core)
+tp_add_plugin(attitude attitude_cost.cpp)
+target_link_libraries(tp_plugin_attitude PRIVATE tp_attitude_model)

@@ -1,0 +1,19 @@
+#pragma once
+
+#include "tp/geometry/pose.hpp"
+#include "tp/map/terrain_map.hpp"
+
+namespace tp::attitude {
+
+// |pitch| and |roll| [rad] (ZYX) of a body resting on four wheel contacts at (+-half_wheelbase,
+// +-half_track) in the body frame, settled on the elevation layer (bilinear). NaN where a
+// contact's elevation is unknown.
+struct Attitude {
+  double pitch = 0.0;
+  double roll = 0.0;
+};
+
+Attitude settledAttitude(const FloatLayer& elevation, const GridGeometry& geometry,
+                         const Pose2& pose, double half_wheelbase, double half_track);
+
+}  // namespace tp::attitude

@@ -1,0 +1,1 @@
+tp_add_plugin(bicycle bicycle_primitives.cpp)

@@ -1,0 +1,1 @@
+tp_add_plugin(dubins dubins_primitives.cpp)

@@ -1,0 +1,1 @@
+tp_add_plugin(reeds_shepp reeds_shepp_primitives.cpp)
