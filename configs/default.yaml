@@ -11,9 +11,17 @@ map:
   seed: -1                  # -1: the run's seed
 cost_model:
   c_high: 1.0               # c_total >= c_high is lethal
-cost_terms:
+cost_terms:                 # J(e) = integral of 1 + sum(weight * term) ds (SPEC §3)
+  - type: soil_bekker
+    weight: 1.0
+    table: soils/paper.yaml   # the paper's Table I
+    model: bekker
+    estimate: ucb             # plan on the fail-safe upper bound
   - type: slope
     weight: 1.0
-    tau_slope: 1.0
+    tau_slope: 1.0            # fused into c_total with alpha_fuse = 1.5
+  - type: attitude
+    weight: 1.0
+    penalty_start: 0.6        # alpha_max = 0.6 pitch_limit, beta_max = 0.6 roll_limit
 start: [6.0, 8.0, 0.7854]
 goal: [70.0, 62.0, 0.7854]  # 83.7 m from the start: the paper's 75-100 m query

@@ -13,4 +13,4 @@ min_turning_radius_m: 0.5   # ASSUMED: the paper plans Dubins/Reeds-Shepp paths 
 speed_mps: 1.0              # SPEC §3 nominal speed (datasheet maximum is 2.0 m/s)
 pitch_limit_rad: 0.52       # ASSUMED: 30 deg, below the datasheet's 45 deg maximum climb grade
 roll_limit_rad: 0.44        # ASSUMED: 25 deg side slope (roll-over margin of a 0.25 m high, 0.38 m track base)
-sinkage_limit: 0.5          # ASSUMED: immobilised when sinkage reaches half the wheel radius
+sinkage_limit: 0.8          # ASSUMED: immobilised at z/R = 0.8 (C_soil = 1 is full burial, paper §III); UCB sand (0.96) is then avoided

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
       {"plugins", addPluginsCommand(app)},
       {"validate", addValidateCommand(app)},
       {"run", addRunCommand(app)},
+      {"steer", addSteerCommand(app)},
+      {"primitives", addPrimitivesCommand(app)},
+      {"costmap", addCostmapCommand(app)},
   };
   try {
     app.parse(argc, argv);

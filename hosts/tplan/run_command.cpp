@@ -22,14 +22,19 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// Statistics over the finite cells; unknown (NaN) and infinite (obstacle) cells are counted.
 json layerStats(const FloatLayer& layer) {
   double lo = INFINITY, hi = -INFINITY, sum = 0;
-  std::size_t known = 0;
-  for (float v : layer.data())
-    if (!std::isnan(v)) lo = std::min<double>(lo, v), hi = std::max<double>(hi, v), sum += v, ++known;
-  if (!known) return {{"known_fraction", 0.0}};
-  return {{"min", lo}, {"max", hi}, {"mean", sum / known},
-          {"known_fraction", double(known) / layer.data().size()}};
+  std::size_t finite = 0, infinite = 0, unknown = 0;
+  for (float v : layer.data()) {
+    if (std::isnan(v)) ++unknown;
+    else if (std::isinf(v)) ++infinite;
+    else lo = std::min<double>(lo, v), hi = std::max<double>(hi, v), sum += v, ++finite;
+  }
+  const double n = double(layer.data().size());
+  json s{{"known_fraction", 1.0 - unknown / n}, {"infinite_fraction", infinite / n}};
+  if (finite) s.update({{"min", lo}, {"max", hi}, {"mean", sum / finite}});
+  return s;
 }
 
 json summarize(const PipelineConfig& config, const AssembledPipeline& p, double build_ms,
@@ -82,6 +87,8 @@ Action addRunCommand(CLI::App& app) {
     const double build_ms = msSince(t0);
     const auto t1 = Clock::now();
     p.cost_model.updateAll(*p.map);
+    for (const auto& t : p.cost_model.terms())
+      for (const auto& w : t.term->warnings()) std::cerr << "warning: " << t.name << ": " << w << "\n";
     const json summary = summarize(config, p, build_ms, msSince(t1));
     if (!o->out.empty()) writeOutputs(o->out, p, summary);
     std::cout << summary.dump(2) << "\n";

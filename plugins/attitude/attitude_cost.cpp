@@ -26,21 +26,31 @@ void AttitudeCost::configure(const PluginContext& c) {
   const double start = c.params.number("penalty_start");
   alpha_max_ = start * pitch_limit_;
   beta_max_ = start * roll_limit_;
+  tan_alpha_max_ = std::tan(alpha_max_);
+  tan_beta_max_ = std::tan(beta_max_);
   unknown_is_lethal_ = c.params.boolean("unknown_is_lethal");
 }
 
 CostTermLayers AttitudeCost::layers() const { return {{layers::kElevation}, {}, "", "", 0.0}; }
 
+void AttitudeCost::bindMap(const TerrainMap& map) {
+  bound_map_ = &map;
+  elevation_ = &map.floatLayer(layers::kElevation);
+}
+
 PoseTermResult AttitudeCost::evaluatePose(const TerrainMap& map, const Pose2& pose) const {
-  const attitude::Attitude a =
-      attitude::settledAttitude(map.floatLayer(layers::kElevation), map.geometry(), pose,
-                                half_wheelbase_, half_track_);
+  const FloatLayer& h = &map == bound_map_ ? *elevation_ : map.floatLayer(layers::kElevation);
+  const attitude::Attitude tangent =
+      attitude::settledAttitudeTangents(h, map.geometry(), pose, half_wheelbase_, half_track_);
   PoseTermResult r;
-  if (std::isnan(a.pitch) || std::isnan(a.roll)) {
+  if (std::isnan(tangent.pitch) || std::isnan(tangent.roll)) {
     r.lethal = unknown_is_lethal_;
     if (r.lethal) r.reason = "a wheel contact is on unknown elevation";
     return r;
   }
+  // Most poses are below the penalty start: compare tangents (atan is monotone) first.
+  if (tangent.pitch <= tan_alpha_max_ && tangent.roll <= tan_beta_max_) return r;
+  const attitude::Attitude a{std::atan(tangent.pitch), std::atan(tangent.roll)};
   r.cost = std::max(0.0, (a.pitch - alpha_max_) / alpha_max_) +
            std::max(0.0, (a.roll - beta_max_) / beta_max_);
   if (a.pitch > pitch_limit_ || a.roll > roll_limit_) {

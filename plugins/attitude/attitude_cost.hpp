@@ -19,6 +19,7 @@ class AttitudeCost final : public CostTerm {
   CostTermLayers layers() const override;
   void update(TerrainMap&, const CellRegion&) override {}
   bool isPoseTerm() const override { return true; }
+  void bindMap(const TerrainMap& map) override;
   PoseTermResult evaluatePose(const TerrainMap& map, const Pose2& pose) const override;
 
  private:
@@ -26,6 +27,9 @@ class AttitudeCost final : public CostTerm {
   double half_track_ = 0.0;
   double pitch_limit_ = 0.0, roll_limit_ = 0.0;
   double alpha_max_ = 0.0, beta_max_ = 0.0;
+  double tan_alpha_max_ = 0.0, tan_beta_max_ = 0.0;
+  const TerrainMap* bound_map_ = nullptr;
+  const FloatLayer* elevation_ = nullptr;
   bool unknown_is_lethal_ = true;
 };
 

@@ -42,30 +42,44 @@ CostTermLayers SlopeCost::layers() const {
   return {{layers::kElevation}, {layers::kCSlope, kLethalLayer}, kLethalLayer, layers::kCSlope, 1.5};
 }
 
+void SlopeCost::updateCell(const FloatLayer& h, int ix, int iy, double step, FloatLayer& cost,
+                           FloatLayer& lethal) const {
+  const double gx = derivative([&](int i) { return double(h(i, iy)); }, ix, h.nx(), step);
+  const double gy = derivative([&](int j) { return double(h(ix, j)); }, iy, h.ny(), step);
+  const double g2 = gx * gx + gy * gy;
+  // Unknown here, or no known neighbour along an axis: the slope is not observable.
+  const bool unknown = std::isnan(h(ix, iy)) || std::isnan(g2);
+  cost(ix, iy) = unknown ? kUnknown : float(std::min(std::sqrt(g2), tau_));
+  lethal(ix, iy) = !unknown && g2 > lethal_gradient_ * lethal_gradient_ ? 1.0f : 0.0f;
+}
+
 void SlopeCost::update(TerrainMap& map, const CellRegion& region) {
   const FloatLayer& h = map.floatLayer(layers::kElevation);
   FloatLayer& cost = map.addFloatLayer(layers::kCSlope);
   FloatLayer& lethal = map.addFloatLayer(kLethalLayer, 0.0f);
   const double step = map.geometry().resolution();
+  const float inv2 = float(0.5 / step), tau = float(tau_);
+  const float lethal2 = float(lethal_gradient_ * lethal_gradient_);
   const int nx = h.nx(), ny = h.ny();
   for (int iy = region.iy0; iy < region.iy1; ++iy) {
-    for (int ix = region.ix0; ix < region.ix1; ++ix) {
-      if (std::isnan(h(ix, iy))) {
-        cost(ix, iy) = kUnknown;
-        lethal(ix, iy) = 0.0f;
-        continue;
+    const int x0 = std::max(region.ix0, 1), x1 = std::min(region.ix1, nx - 1);
+    if (iy > 0 && iy + 1 < ny) {
+      // Interior: branch-free centred differences the compiler vectorises; a NaN anywhere in
+      // the stencil shows up in g2 or h and is redone by the exact per-cell rule below.
+      const float *row = h.row(iy), *below = h.row(iy - 1), *above = h.row(iy + 1);
+      float *out = cost.row(iy), *dead = lethal.row(iy);
+      for (int ix = x0; ix < x1; ++ix) {
+        const float gx = (row[ix + 1] - row[ix - 1]) * inv2, gy = (above[ix] - below[ix]) * inv2;
+        const float g2 = gx * gx + gy * gy;
+        out[ix] = std::min(std::sqrt(g2), tau);
+        dead[ix] = g2 > lethal2 ? 1.0f : 0.0f;
       }
-      const double gx = derivative([&](int i) { return double(h(i, iy)); }, ix, nx, step);
-      const double gy = derivative([&](int j) { return double(h(ix, j)); }, iy, ny, step);
-      // With no known neighbour along an axis the slope is not observable: unknown, not flat.
-      const double g = std::hypot(gx, gy);
-      if (std::isnan(g)) {
-        cost(ix, iy) = kUnknown;
-        lethal(ix, iy) = 0.0f;
-        continue;
-      }
-      cost(ix, iy) = float(std::min(g, tau_));
-      lethal(ix, iy) = g > lethal_gradient_ ? 1.0f : 0.0f;
+      for (int ix = x0; ix < x1; ++ix)
+        if (std::isnan(out[ix]) || std::isnan(row[ix])) updateCell(h, ix, iy, step, cost, lethal);
+      if (region.ix0 == 0) updateCell(h, 0, iy, step, cost, lethal);
+      if (region.ix1 == nx) updateCell(h, nx - 1, iy, step, cost, lethal);
+    } else {
+      for (int ix = region.ix0; ix < region.ix1; ++ix) updateCell(h, ix, iy, step, cost, lethal);
     }
   }
 }

@@ -17,6 +17,10 @@ class SlopeCost final : public CostTerm {
   void update(TerrainMap& map, const CellRegion& region) override;
 
  private:
+  // The exact rule for one cell: one-sided next to the border and to unknown cells.
+  void updateCell(const FloatLayer& h, int ix, int iy, double step, FloatLayer& cost,
+                  FloatLayer& lethal) const;
+
   double tau_ = 1.0;
   double lethal_gradient_ = 0.0;  // tan(lethal_slope_rad)
 };

@@ -230,8 +230,6 @@ const ParamSchema& costModelSchema() {
                   "c_total assumed for a cell whose cost is unknown (NaN); >= c_high forbids it"),
       integerParam("quadrature_order", 3, 1, 8,
                    "Gauss-Legendre points per sub-interval of J(e) (exact to degree 2m-1)"),
-      numberParam("sample_step_m", 0.0, "m", 0.0, 10.0,
-                  "spacing of the footprint checks along an edge; 0 = half the cell size"),
   };
   return s;
 }

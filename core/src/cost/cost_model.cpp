@@ -94,38 +94,66 @@ std::vector<const CostTermInstance*> CostModel::poseTerms() const {
   return out;
 }
 
+namespace {
+struct FusionInput {
+  const FloatLayer* cost;
+  float weight;
+};
+
+// The weighted sum of the known inputs of one cell.
+float knownSum(const std::vector<FusionInput>& inputs, int ix, int iy) {
+  float sum = 0.0f;
+  for (const auto& in : inputs) {
+    const float v = (*in.cost)(ix, iy);
+    sum += std::isnan(v) ? 0.0f : in.weight * v;
+  }
+  return sum;
+}
+}  // namespace
+
 void CostModel::fuse(TerrainMap& map, const CellRegion& region) const {
-  struct Input {
-    const FloatLayer* cost;
-    double weight;
-  };
+  using Input = FusionInput;
   std::vector<Input> costs;
   std::vector<const FloatLayer*> lethal;
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     if (!layers_[i].cost.empty() && !terms_[i].term->isPoseTerm())
-      costs.push_back({&map.floatLayer(layers_[i].cost), terms_[i].fuse_weight});
+      costs.push_back({&map.floatLayer(layers_[i].cost), float(terms_[i].fuse_weight)});
     if (!layers_[i].lethal.empty()) lethal.push_back(&map.floatLayer(layers_[i].lethal));
   }
-  const FloatLayer* occupancy =
-      map.hasFloatLayer(layers::kOccupancy) ? &map.floatLayer(layers::kOccupancy) : nullptr;
   FloatLayer& total = map.addFloatLayer(layers::kCTotal, 0.0f);
   FloatLayer& mask = map.addFloatLayer(kLethalLayer, 0.0f);
-  for (int iy = region.iy0; iy < region.iy1; ++iy)
-    for (int ix = region.ix0; ix < region.ix1; ++ix) {
-      double c = 0.0;
-      bool unknown = false;
-      for (const auto& in : costs) {
-        const float v = (*in.cost)(ix, iy);
-        unknown = unknown || std::isnan(v);
-        c += std::isnan(v) ? 0.0 : in.weight * v;
-      }
-      if (unknown) c = std::max(c, fusion_.unknown_cost);
-      bool dead = c >= fusion_.c_high;
-      for (const FloatLayer* l : lethal) dead = dead || (*l)(ix, iy) > 0.5f;
-      if (occupancy && (*occupancy)(ix, iy) > 0.5f) c = INFINITY, dead = true;
-      total(ix, iy) = float(c);
-      mask(ix, iy) = dead ? 1.0f : 0.0f;
+  const float c_high = float(fusion_.c_high), unknown_cost = float(fusion_.unknown_cost);
+  const FloatLayer* occupancy =
+      map.hasFloatLayer(layers::kOccupancy) ? &map.floatLayer(layers::kOccupancy) : nullptr;
+  const int x0 = region.ix0, n = region.width();
+  // Row by row, one input at a time: branch-free loops the compiler vectorises. A NaN input
+  // propagates into the sum and is resolved per cell afterwards (unknown cells are rare).
+  for (int iy = region.iy0; iy < region.iy1; ++iy) {
+    float* t = total.row(iy) + x0;
+    float* m = mask.row(iy) + x0;
+    std::fill(t, t + n, 0.0f);
+    std::fill(m, m + n, 0.0f);
+    for (const Input& in : costs) {
+      const float* c = in.cost->row(iy) + x0;
+      for (int i = 0; i < n; ++i) t[i] += in.weight * c[i];
     }
+    for (const FloatLayer* l : lethal) {
+      const float* d = l->row(iy) + x0;
+      for (int i = 0; i < n; ++i) m[i] = std::max(m[i], d[i]);
+    }
+    for (int i = 0; i < n; ++i) {
+      if (std::isnan(t[i])) t[i] = std::max(knownSum(costs, x0 + i, iy), unknown_cost);
+      m[i] = (m[i] > 0.5f || t[i] >= c_high) ? 1.0f : 0.0f;
+    }
+    if (occupancy) {
+      const float* occ = occupancy->row(iy) + x0;
+      for (int i = 0; i < n; ++i) {
+        const bool obstacle = occ[i] > 0.5f;
+        t[i] = obstacle ? INFINITY : t[i];
+        m[i] = obstacle ? 1.0f : m[i];
+      }
+    }
+  }
 }
 
 std::map<std::string, CellRegion> CostModel::update(TerrainMap& map) {
@@ -153,6 +181,7 @@ std::map<std::string, CellRegion> CostModel::update(TerrainMap& map) {
     changed[kLethalLayer] = fused;
   }
   for (const auto& name : consumed) map.clearDirty(name);
+  for (const auto& t : terms_) t.term->bindMap(map);
   return changed;
 }
 

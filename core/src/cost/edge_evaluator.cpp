@@ -13,8 +13,12 @@ EdgeEvaluator::EdgeEvaluator(const TerrainMap& map, const CostModel& model, cons
                              EdgeEvaluatorParams params)
     : map_(&map), model_(&model), params_(params), unknown_cost_(model.fusion().unknown_cost) {
   const double res = map.geometry().resolution();
-  if (params_.sample_step <= 0.0) params_.sample_step = 0.5 * res;
   footprint_ = FootprintTable(v.footprint_length_m, v.footprint_width_m, res);
+  for (int b = 0; b < footprint_.headingBins(); ++b) {
+    footprint_deltas_.emplace_back();
+    for (const CellIndex& o : footprint_.bin(b))
+      footprint_deltas_.back().push_back(std::ptrdiff_t(o.iy) * map.geometry().nx() + o.ix);
+  }
   body_ = BodyCollisionChecker(v.footprint_length_m, v.footprint_width_m, map.geometry());
   auto [x, w] = gaussLegendre(params_.quadrature_order);
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -65,74 +69,89 @@ double EdgeEvaluator::poseIntegrand(const Pose2& p, EdgeEvaluation& out, double 
   return v;
 }
 
-bool EdgeEvaluator::footprintClear(const Pose2& p, EdgeEvaluation& out, double s) const {
+bool EdgeEvaluator::footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluation& out,
+                                   double s) const {
   const GridGeometry& g = map_->geometry();
-  const CellIndex centre = g.cellAtUnchecked(p.position());
-  bool near_obstacle = false;
   auto reject = [&](const char* check, std::string why, CellIndex c) {
     out.admissible = false, out.check = check, out.reason = std::move(why), out.cell = c;
     out.at_s = s;
     return false;
   };
-  for (const CellIndex& o : footprint_.at(p.yaw)) {
-    const CellIndex c{centre.ix + o.ix, centre.iy + o.iy};
-    if (!g.contains(c)) return reject("map", "the vehicle footprint leaves the map", c);
-    if (!lethal_ || (*lethal_)[c] < 0.5f) continue;
-    if (occupancy_ && (*occupancy_)[c] > 0.5f)
+  const int r = footprint_.reach();
+  if (centre.ix < r || centre.iy < r || centre.ix >= g.nx() - r || centre.iy >= g.ny() - r)
+    return reject("map", "the vehicle footprint leaves the map", centre);
+  if (!lethal_) return true;
+  // Hot loop: one load per footprint cell through precomputed linear offsets.
+  const int b = footprint_.binOf(p.yaw);
+  const std::ptrdiff_t base = std::ptrdiff_t(g.linearIndex(centre));
+  const float* lethal = lethal_->data().data();
+  const float* occupied = occupancy_ ? occupancy_->data().data() : nullptr;
+  bool near_obstacle = false;
+  const auto& deltas = footprint_deltas_[b];
+  for (std::size_t k = 0; k < deltas.size(); ++k) {
+    const std::ptrdiff_t i = base + deltas[k];
+    if (lethal[i] < 0.5f) continue;
+    if (occupied && occupied[i] > 0.5f) {
       near_obstacle = true;  // the conservative footprint touches it: ask FCL
-    else
-      return reject("lethal", "lethal terrain under the footprint", c);
+      continue;
+    }
+    const CellIndex o = footprint_.bin(b)[k];
+    return reject("lethal", "lethal terrain under the footprint", {centre.ix + o.ix, centre.iy + o.iy});
   }
   if (near_obstacle && body_.collides(p))
     return reject("collision", "the body collides with an obstacle", centre);
   return true;
 }
 
-void EdgeEvaluator::checkSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
-                                 EdgeEvaluation& out) const {
-  const double len = std::abs(seg.length), sign = seg.length < 0 ? -1.0 : 1.0;
-  const int steps = std::max(1, int(std::ceil(len / params_.sample_step)));
-  CellIndex last{-1 << 30, 0};
-  const std::vector<CellIndex>* last_bin = nullptr;
-  for (int i = 0; i <= steps && out.admissible; ++i) {
-    const double t = len * i / steps;
-    const Pose2 p = advanceAlongArc(start, seg.curvature, sign * t);
-    if (!map_->geometry().containsWorld(p.position())) {
-      out.admissible = false, out.check = "map", out.reason = "the edge leaves the map";
-      out.at_s = s0 + t;
-      return;
-    }
-    // Consecutive samples in the same cell with the same heading bin see the same footprint.
-    const CellIndex c = map_->geometry().cellAtUnchecked(p.position());
-    const std::vector<CellIndex>* bin = &footprint_.at(p.yaw);
-    if (c == last && bin == last_bin) continue;
-    last = c, last_bin = bin;
-    footprintClear(p, out, s0 + t);
-  }
-}
-
 void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
                                      EdgeEvaluation& out) const {
   const double len = std::abs(seg.length), sign = seg.length < 0 ? -1.0 : 1.0;
   thread_local std::vector<double> cuts;
-  cuts.clear();
-  cuts.push_back(0.0);
-  cuts.push_back(len);
+  cuts.assign({0.0, len});
   appendGridCrossings(start, seg.curvature, seg.length, map_->geometry(), cuts);
   std::sort(cuts.begin(), cuts.end());
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+  const GridGeometry& g = map_->geometry();
+  const double bin = footprint_.binWidth();
+  const ArcMotion arc(start, seg.curvature);
+  // Each sub-interval lies in one cell: checking the footprint of that cell for every heading
+  // bin the sub-interval sweeps covers every pose of it (the table is conservative per cell and
+  // per bin), so admissibility is exact on the grid, not sampled.
+  CellIndex last_cell{-1 << 30, 0};
+  long last_bin = -1L << 40;
+  for (std::size_t i = 0; i + 1 < cuts.size() && out.admissible; ++i) {
     const double a = cuts[i], b = cuts[i + 1], h = b - a;
     if (h <= 1e-12) continue;
-    const Pose2 mid = advanceAlongArc(start, seg.curvature, sign * 0.5 * (a + b));
-    const CellIndex c = map_->geometry().cellAtUnchecked(mid.position());
-    out.cost += h * rasterIntegrand(c);
-    if (pose_terms_.empty()) continue;
-    for (std::size_t k = 0; k < gl_nodes_.size(); ++k) {
-      const double t = a + h * gl_nodes_[k];
-      out.cost += h * gl_weights_[k] *
-                  poseIntegrand(advanceAlongArc(start, seg.curvature, sign * t), out, s0 + t);
+    const Pose2 mid = arc.at(sign * 0.5 * (a + b));
+    if (!g.containsWorld(mid.position())) {
+      out.admissible = false, out.check = "map", out.reason = "the edge leaves the map";
+      out.at_s = s0 + a;
+      return;
     }
+    const CellIndex c = g.cellAtUnchecked(mid.position());
+    const double ya = start.yaw + seg.curvature * sign * a, yb = start.yaw + seg.curvature * sign * b;
+    const long b0 = std::lround(std::min(ya, yb) / bin), b1 = std::lround(std::max(ya, yb) / bin);
+    for (long k = b0; k <= b1 && out.admissible; ++k) {
+      if (c == last_cell && k == last_bin) continue;
+      last_cell = c, last_bin = k;
+      footprintClear({mid.x, mid.y, k * bin}, c, out, s0 + a);
+    }
+    if (!out.admissible) return;
+    out.cost += h * rasterIntegrand(c);
   }
+  if (out.admissible && !pose_terms_.empty()) integratePoseTerms(arc, len, sign, s0, out);
+}
+
+void EdgeEvaluator::integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,
+                                       EdgeEvaluation& out) const {
+  // Pose terms kink where a wheel contact crosses a cell, not where the centre does, so they get
+  // their own partition: pieces of at most one cell, m-point Gauss-Legendre on each.
+  const int pieces = std::max(1, int(std::ceil(len * map_->geometry().inverseResolution())));
+  const double h = len / pieces;
+  for (int i = 0; i < pieces && out.admissible; ++i)
+    for (std::size_t k = 0; k < gl_nodes_.size(); ++k) {
+      const double t = h * (i + gl_nodes_[k]);
+      out.cost += h * gl_weights_[k] * poseIntegrand(arc.at(sign * t), out, s0 + t);
+    }
 }
 
 EdgeEvaluation EdgeEvaluator::evaluate(const Primitive& primitive) const {
@@ -140,8 +159,6 @@ EdgeEvaluation EdgeEvaluator::evaluate(const Primitive& primitive) const {
   Pose2 p = primitive.start;
   double s = 0.0;
   for (const auto& seg : primitive.segments) {
-    checkSegment(p, seg, s, out);
-    if (!out.admissible) break;
     integrateSegment(p, seg, s, out);
     if (!out.admissible) break;
     s += std::abs(seg.length);
@@ -158,7 +175,8 @@ EdgeEvaluation EdgeEvaluator::checkPose(const Pose2& pose) const {
     out.admissible = false, out.check = "map", out.reason = "the pose is off the map";
     return out;
   }
-  if (footprintClear(pose, out, 0.0)) poseIntegrand(pose, out, 0.0);
+  const CellIndex c = map_->geometry().cellAtUnchecked(pose.position());
+  if (footprintClear(pose, c, out, 0.0)) poseIntegrand(pose, out, 0.0);
   if (!out.admissible) out.cost = INFINITY;
   return out;
 }

@@ -1,5 +1,6 @@
 #include "tp/cost/vehicle_footprint.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tp/geometry/pose.hpp"
@@ -33,17 +34,19 @@ FootprintTable::FootprintTable(double length, double width, double res, int head
     const double yaw = b * bin;
     for (int dy = -reach; dy <= reach; ++dy)
       for (int dx = -reach; dx <= reach; ++dx)
-        if (rectangleOverlapsSquare(0, 0, yaw, grown_l, grown_w, dx * res, dy * res, half_side))
+        if (rectangleOverlapsSquare(0, 0, yaw, grown_l, grown_w, dx * res, dy * res, half_side)) {
           bins_[b].push_back({dx, dy});
+          reach_ = std::max({reach_, std::abs(dx), std::abs(dy)});
+        }
   }
 }
 
-const std::vector<CellIndex>& FootprintTable::at(double yaw) const {
+int FootprintTable::binOf(double yaw) const {
   const int n = int(bins_.size());
-  const double bin = 2.0 * M_PI / n;
-  int b = int(std::lround(wrapAngle(yaw) / bin)) % n;
-  if (b < 0) b += n;
-  return bins_[b];
+  int b = int(std::lround(wrapAngle(yaw) / binWidth())) % n;
+  return b < 0 ? b + n : b;
 }
+
+const std::vector<CellIndex>& FootprintTable::at(double yaw) const { return bins_[binOf(yaw)]; }
 
 }  // namespace tp

@@ -16,4 +16,15 @@ Pose2 advanceAlongArc(const Pose2& p, double kappa, double u) {
           p.y - (std::cos(theta) - std::cos(p.yaw)) / kappa, theta};
 }
 
+ArcMotion::ArcMotion(const Pose2& start, double kappa)
+    : start_(start), kappa_(kappa), sin0_(std::sin(start.yaw)), cos0_(std::cos(start.yaw)) {}
+
+Pose2 ArcMotion::at(double u) const {
+  const double dtheta = kappa_ * u;
+  if (std::abs(dtheta) < 1e-9) return advanceAlongArc(start_, kappa_, u);
+  const double theta = start_.yaw + dtheta;
+  return {start_.x + (std::sin(theta) - sin0_) / kappa_,
+          start_.y - (std::cos(theta) - cos0_) / kappa_, theta};
+}
+
 }  // namespace tp

@@ -8,7 +8,7 @@
 namespace tp {
 
 GridGeometry::GridGeometry(Eigen::Vector2d origin, double resolution, int nx, int ny)
-    : origin_(origin), resolution_(resolution), nx_(nx), ny_(ny) {
+    : origin_(origin), resolution_(resolution), inv_resolution_(1.0 / resolution), nx_(nx), ny_(ny) {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw InputError("grid resolution must be a positive number of metres, got " +
                      std::to_string(resolution));
@@ -24,7 +24,7 @@ bool GridGeometry::containsWorld(const Eigen::Vector2d& p) const {
 }
 
 CellIndex GridGeometry::cellAtUnchecked(const Eigen::Vector2d& p) const {
-  const Eigen::Vector2d d = (p - origin_) / resolution_;
+  const Eigen::Vector2d d = (p - origin_) * inv_resolution_;
   return {int(std::floor(d.x())), int(std::floor(d.y()))};
 }
 

@@ -69,8 +69,9 @@ double TerrainMap::sampleBilinear(const FloatLayer& layer, const GridGeometry& g
                                   const Eigen::Vector2d& p) {
   if (!p.allFinite() || !g.containsWorld(p)) return NAN;
   // Continuous index relative to cell centres; held constant in the outer half cell.
-  const double u = std::clamp((p.x() - g.origin().x()) / g.resolution() - 0.5, 0.0, g.nx() - 1.0);
-  const double v = std::clamp((p.y() - g.origin().y()) / g.resolution() - 0.5, 0.0, g.ny() - 1.0);
+  const double inv = g.inverseResolution();
+  const double u = std::clamp((p.x() - g.origin().x()) * inv - 0.5, 0.0, g.nx() - 1.0);
+  const double v = std::clamp((p.y() - g.origin().y()) * inv - 0.5, 0.0, g.ny() - 1.0);
   const int i0 = std::min(int(u), g.nx() - 1), j0 = std::min(int(v), g.ny() - 1);
   const int i1 = std::min(i0 + 1, g.nx() - 1), j1 = std::min(j0 + 1, g.ny() - 1);
   const double fu = u - i0, fv = v - j0;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "tp/diagnostics.hpp"
@@ -239,13 +240,45 @@ DubinsSolver::DubinsSolver(double turning_radius_m) : radius_(turning_radius_m) 
                      std::to_string(radius_) + " m");
 }
 
+namespace {
+
+// States closer than this (m and rad) are one state and joined by the empty path, which ends
+// within tolerance of the goal: below it the geometry is rounding noise, and a goal 1e-12 m to
+// the side or 1e-10 m behind would otherwise cost a full loop.
+constexpr double kSameState = 1e-9;
+
+double gap(const Pose2& a, const Pose2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+bool sameState(const Pose2& a, const Pose2& b) {
+  return gap(a, b) < kSameState && std::abs(wrapAngle(b.yaw - a.yaw)) < kSameState;
+}
+
+}  // namespace
+
+// A goal straight ahead up to rounding (heading and lateral offset within kSameState) is
+// reached by the straight: nothing can be shorter than the distance, and the solver's algebra
+// would resolve the sign of a 1e-11 rad offset by noise, and then loop.
+std::optional<double> straightAhead(const NormalForm& n, double radius) {
+  if (std::min(n.turn_left, n.turn_right) > kSameState || n.ca <= 0.0) return std::nullopt;
+  if (std::abs(n.sa) * n.d * radius > kSameState) return std::nullopt;
+  return n.d * n.ca;
+}
+
 DubinsPath DubinsSolver::shortestPath(const Pose2& from, const Pose2& to) const {
+  if (sameState(from, to)) return {DubinsWord::LSL, {0.0, 0.0, 0.0}};
   const NormalForm n = normalForm(from, to, radius_);
+  if (const auto s = straightAhead(n, radius_)) return {DubinsWord::LSL, {0.0, *s, 0.0}};
   return build(n, choose(n));
 }
 
 double DubinsSolver::distance(const Pose2& from, const Pose2& to) const {
-  return radius_ * choose(normalForm(from, to, radius_)).length;
+  if (sameState(from, to)) return 0.0;
+  const NormalForm n = normalForm(from, to, radius_);
+  if (const auto s = straightAhead(n, radius_)) return radius_ * *s;
+  return radius_ * choose(n).length;
 }
 
 Primitive DubinsSolver::primitive(const Pose2& from, const Pose2& to) const {

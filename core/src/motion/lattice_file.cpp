@@ -69,7 +69,7 @@ StateLattice latticeFromFile(const LatticeFile& file, double min_turning_radius_
 
 std::string formatLatticeFile(const StateLattice& lattice, const std::string& generator,
                               LatticeFileFormat format) {
-  const json j = format == LatticeFileFormat::smac ? lattice_formats::toSmac(lattice)
+  const nlohmann::ordered_json j = format == LatticeFileFormat::smac ? lattice_formats::toSmac(lattice)
                                                    : lattice_formats::toNative(lattice, generator);
   return j.dump(1, '\t') + "\n";
 }

@@ -15,10 +15,10 @@ inline constexpr int kNativeVersion = 1;
 bool isSmac(const nlohmann::json& j);
 bool isNative(const nlohmann::json& j);
 
-nlohmann::json toNative(const StateLattice& lattice, const std::string& generator);
+nlohmann::ordered_json toNative(const StateLattice& lattice, const std::string& generator);
 LatticeFile fromNative(const nlohmann::json& j, const std::string& source);
 
-nlohmann::json toSmac(const StateLattice& lattice);
+nlohmann::ordered_json toSmac(const StateLattice& lattice);
 LatticeFile fromSmac(const nlohmann::json& j, const std::string& source);
 
 }  // namespace tp::lattice_formats

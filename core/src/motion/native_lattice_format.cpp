@@ -79,7 +79,7 @@ bool isNative(const json& j) {
   return j.is_object() && j.contains("format") && j["format"] == kNativeFormatName;
 }
 
-json toNative(const StateLattice& lattice, const std::string& generator) {
+ordered_json toNative(const StateLattice& lattice, const std::string& generator) {
   json primitives = json::array();
   for (const auto& p : lattice.primitives()) {
     if (p.reverse()) continue;

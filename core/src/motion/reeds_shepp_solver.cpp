@@ -258,8 +258,31 @@ ReedsSheppSolver::ReedsSheppSolver(double turning_radius_m) : radius_(turning_ra
                      std::to_string(radius_) + " m");
 }
 
+namespace {
+
+// As for Dubins: states closer than this (m and rad) are one state, joined by the empty path
+// (the formulas would return a cusp word of length ~sqrt(noise) there).
+constexpr double kSameState = 1e-9;
+
+bool sameState(const Pose2& a, const Pose2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return dx * dx + dy * dy < kSameState * kSameState &&
+         std::abs(wrapAngle(b.yaw - a.yaw)) < kSameState;
+}
+
+// A goal straight ahead or behind up to rounding is reached by the straight; the formulas
+// would reject its arcs of -1e-9 (noise over a tiny distance) and pick a cusp word instead.
+bool straightLine(const Frame& f, double radius) {
+  return std::abs(f.phi) <= kSameState && std::abs(f.y) * radius <= kSameState;
+}
+
+}  // namespace
+
 ReedsSheppPath ReedsSheppSolver::shortestPath(const Pose2& from, const Pose2& to) const {
-  return solve(frameOf(from, to, radius_));
+  if (sameState(from, to)) return {{'L', 'S', 'L'}, {0.0, 0.0, 0.0}, 3};
+  const Frame f = frameOf(from, to, radius_);
+  if (straightLine(f, radius_)) return {{'S'}, {f.x}, 1};
+  return solve(f);
 }
 
 double ReedsSheppSolver::distance(const Pose2& from, const Pose2& to) const {

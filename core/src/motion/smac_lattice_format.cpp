@@ -128,7 +128,7 @@ ReadPrimitive readPrimitive(const json& j, const std::vector<double>& headings, 
 
 bool isSmac(const json& j) { return j.is_object() && j.contains("lattice_metadata"); }
 
-json toSmac(const StateLattice& lattice) {
+ordered_json toSmac(const StateLattice& lattice) {
   json primitives = json::array();
   for (const auto& p : lattice.primitives()) {
     if (p.reverse()) continue;

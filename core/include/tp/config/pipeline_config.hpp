@@ -35,7 +35,7 @@ struct PipelineConfig {
   Vehicle vehicle;
   ParamValues vehicle_params;
   MapSourceSpec map;
-  ParamValues cost_model;  // c_high, unknown_cost, quadrature_order, sample_step_m
+  ParamValues cost_model;  // c_high, unknown_cost, quadrature_order
   std::vector<PluginSlot> cost_terms;
   std::optional<PluginSlot> primitives;
   std::optional<PluginSlot> global_planner;

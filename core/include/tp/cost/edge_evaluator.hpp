@@ -8,6 +8,7 @@
 #include "tp/cost/body_collision.hpp"
 #include "tp/cost/cost_model.hpp"
 #include "tp/cost/vehicle_footprint.hpp"
+#include "tp/geometry/arc_motion.hpp"
 #include "tp/plugins/primitive_set.hpp"
 #include "tp/vehicle.hpp"
 
@@ -25,18 +26,20 @@ struct EdgeEvaluation {
 };
 
 struct EdgeEvaluatorParams {
-  int quadrature_order = 3;  // Gauss-Legendre points per sub-interval
-  double sample_step = 0.0;  // footprint checks every this many metres; 0 = half a cell
+  int quadrature_order = 2;  // Gauss-Legendre points per sub-interval (exact to cubics)
 };
 
 // The one interface through which every planner prices and checks motion (SPEC §3):
 //   J(e) = integral over e of [1 + sum_t lambda_t c_t + sum_p lambda_p C_p(pose)] ds
 // with raster terms c_t constant per cell, integrated exactly on sub-intervals split where the
-// path crosses a cell boundary, and pose terms C_p (attitude) by m-point Gauss-Legendre on each
-// sub-interval; J >= length always, which keeps the Euclidean heuristic admissible.
+// path crosses a cell boundary, and pose terms C_p (attitude) by m-point Gauss-Legendre on
+// pieces of at most one cell; J >= length always, which keeps the Euclidean heuristic
+// admissible.
 // Admissible when every pose stays on the map, no cell of the conservative footprint is lethal
 // (terrain), the body box does not collide with an obstacle (FCL narrow phase, only when the
-// footprint touches an occupied cell), and no pose term says lethal.
+// footprint touches an occupied cell), and no pose term says lethal at a quadrature node. The
+// footprint is checked once per cell the path crosses and heading bin it sweeps, so no pose of
+// the edge escapes the grid check.
 class EdgeEvaluator {
  public:
   EdgeEvaluator(const TerrainMap& map, const CostModel& model, const Vehicle& vehicle,
@@ -64,9 +67,9 @@ class EdgeEvaluator {
   double poseIntegrand(const Pose2& p, EdgeEvaluation& out, double s) const;
   void integrateSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
                         EdgeEvaluation& out) const;
-  void checkSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
-                    EdgeEvaluation& out) const;
-  bool footprintClear(const Pose2& p, EdgeEvaluation& out, double s) const;
+  void integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,
+                          EdgeEvaluation& out) const;
+  bool footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluation& out, double s) const;
 
   const TerrainMap* map_;
   const CostModel* model_;
@@ -77,6 +80,7 @@ class EdgeEvaluator {
   const FloatLayer* lethal_ = nullptr;
   const FloatLayer* occupancy_ = nullptr;
   FootprintTable footprint_;
+  std::vector<std::vector<std::ptrdiff_t>> footprint_deltas_;  // per bin: dy * nx + dx
   BodyCollisionChecker body_;
   std::vector<double> gl_nodes_, gl_weights_;  // on [0, 1]
 };

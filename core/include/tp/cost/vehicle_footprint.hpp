@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "tp/map/cell_region.hpp"
@@ -12,14 +13,20 @@ namespace tp {
 class FootprintTable {
  public:
   FootprintTable() = default;
-  FootprintTable(double length, double width, double resolution, int heading_bins = 64);
+  FootprintTable(double length, double width, double resolution, int heading_bins = 32);
 
   // Offsets (dx, dy) from the cell that holds the body centre.
   const std::vector<CellIndex>& at(double yaw) const;
+  int binOf(double yaw) const;
+  const std::vector<CellIndex>& bin(int b) const { return bins_[b]; }
+  // Largest |dx| or |dy| of any offset: a centre this far inside the map needs no bounds checks.
+  int reach() const { return reach_; }
   int headingBins() const { return int(bins_.size()); }
+  double binWidth() const { return 2.0 * M_PI / double(bins_.size()); }
 
  private:
   std::vector<std::vector<CellIndex>> bins_;
+  int reach_ = 0;
 };
 
 // Whether the rectangle (centre, yaw, length x width) and the axis-aligned square (centre,

@@ -18,6 +18,7 @@ class GridGeometry {
 
   const Eigen::Vector2d& origin() const { return origin_; }
   double resolution() const { return resolution_; }
+  double inverseResolution() const { return inv_resolution_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   std::size_t cellCount() const { return std::size_t(nx_) * std::size_t(ny_); }
@@ -43,6 +44,7 @@ class GridGeometry {
  private:
   Eigen::Vector2d origin_{0.0, 0.0};
   double resolution_ = 1.0;
+  double inv_resolution_ = 1.0;  // multiplied, not divided, in the per-sample hot paths
   int nx_ = 0;
   int ny_ = 0;
 };

@@ -29,7 +29,8 @@ struct PoseTermResult {
 
 // A term of the terrain cost (soil, slope, attitude, ...). Lifecycle, after Nav2's costmap
 // Layer: configure() once with validated parameters; then, for each map change, the cost model
-// grows the dirty region by reach() (bounds) and calls update() on it (costs).
+// grows the dirty region by reach() (bounds) and calls update() on it (costs); pose terms are
+// then bound to the map (bindMap) and evaluated per pose.
 class CostTerm {
  public:
   virtual ~CostTerm();  // out of line: the vtable lives in tp_core
@@ -47,6 +48,10 @@ class CostTerm {
 
   // Heading-dependent terms are evaluated per pose by the edge evaluator, not as a raster.
   virtual bool isPoseTerm() const { return false; }
+  // Called by the cost model after each update, before any evaluatePose() on `map`: a pose term
+  // may keep references to the layers it reads (a per-pose layer lookup by name would dominate
+  // its cost). The map outlives the binding until the next bindMap().
+  virtual void bindMap(const TerrainMap& /*map*/) {}
   virtual PoseTermResult evaluatePose(const TerrainMap& /*map*/, const Pose2& /*pose*/) const {
     return {};
   }
