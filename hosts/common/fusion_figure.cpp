@@ -73,7 +73,8 @@ void writeFusionFigure(const TerrainMap& map, const FusionFigure& f,
   cairo_t* cr = c.get();
   fillBackground(cr);
   setColour(cr, kInk);
-  drawFittedText(cr, kMargin, kMargin + 18, "Cost map construction: soil and slope fuse into C_total",
+  drawFittedText(cr, kMargin, kMargin + 18,
+                 "Cost map construction: soil and slope fuse into C_total",
                  l.image.width - 2 * kMargin, 18, true);
   drawFittedText(cr, kMargin, kMargin + kTitle + 14, f.formula, l.image.width - 2 * kMargin, 14);
 
@@ -93,8 +94,8 @@ void writeFusionFigure(const TerrainMap& map, const FusionFigure& f,
               {{1, 1, 1}, "lethal: C_total ≥ C_high or a term's hard limit", true},
               {kUnknownColour, "unknown"}});
   setColour(cr, kInk);
-  drawFittedText(cr, kMargin, l.image.height - kMargin / 2 - 8, f.note,
-                 l.image.width - 2 * kMargin, 12);
+  drawFittedText(cr, kMargin, l.image.height - kMargin / 2 - 8, f.note, l.image.width - 2 * kMargin,
+                 12);
   writePng(surface.get(), file);
 }
 

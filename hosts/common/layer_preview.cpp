@@ -76,7 +76,8 @@ void writeFloatPreview(const TerrainMap& map, const std::string& layer,
   const auto infinite = std::count_if(values.data().begin(), values.data().end(),
                                       [](float v) { return std::isinf(v); });
   std::vector<LegendEntry> extra;
-  if (unknown) extra.push_back({kUnknownColour, "unknown " + percent(unknown, values.data().size())});
+  if (unknown)
+    extra.push_back({kUnknownColour, "unknown " + percent(unknown, values.data().size())});
   if (infinite)
     extra.push_back({kObstacleColour, "obstacle " + percent(infinite, values.data().size())});
   const double legend_h = 20.0 * double(extra.size());
@@ -96,12 +97,15 @@ void writeLabelPreview(const TerrainMap& map, const std::string& layer,
 
   std::vector<std::size_t> counts(labels.legend.size() + 1, 0);  // the last one: unknown
   for (std::int32_t v : labels.data())
-    ++counts[v >= 0 && std::size_t(v) < labels.legend.size() ? std::size_t(v) : labels.legend.size()];
+    ++counts[v >= 0 && std::size_t(v) < labels.legend.size() ? std::size_t(v)
+                                                             : labels.legend.size()];
   std::vector<LegendEntry> entries;
   const std::size_t total = labels.data().size();
   for (std::size_t i = 0; i < labels.legend.size(); ++i)
-    entries.push_back({categoryColour(int(i)), labels.legend[i] + "  " + percent(counts[i], total)});
-  if (counts.back()) entries.push_back({kUnknownColour, "unknown  " + percent(counts.back(), total)});
+    entries.push_back(
+        {categoryColour(int(i)), labels.legend[i] + "  " + percent(counts[i], total)});
+  if (counts.back())
+    entries.push_back({kUnknownColour, "unknown  " + percent(counts.back(), total)});
   drawLegend(c.cr.get(), l.side.x, l.side.y, l.side.w, entries);
   writePng(c.surface.get(), file);
 }

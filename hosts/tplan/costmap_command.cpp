@@ -1,10 +1,12 @@
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "commands.hpp"
-#include "costmap_assembly.hpp"
+#include "tp/pipeline/pipeline_assembly.hpp"
 #include "fusion_figure.hpp"
 #include "layer_preview.hpp"
 #include "layer_stats.hpp"
@@ -41,11 +43,11 @@ double msSince(Clock::time_point t0) {
                    "labels; --soil-from-synthetic SEED overlays synthetic ones (docs/costmap.md)");
 }
 
-hosts::CostedMap assemble(const Options& o, const PipelineConfig& config,
+AssembledPipeline assemble(const Options& o, const PipelineConfig& config,
                           const PluginRegistry& registry, json& timing) {
   const auto t0 = Clock::now();
   double soil_ms = 0;
-  hosts::MapEdit edit;
+  MapEdit edit;
   if (o.soil_seed)
     edit = [&](TerrainMap& map) {
       const auto ts = Clock::now();
@@ -53,7 +55,7 @@ hosts::CostedMap assemble(const Options& o, const PipelineConfig& config,
       soil_ms = msSince(ts);
     };
   try {
-    hosts::CostedMap costed = hosts::assembleCostedMap(config, registry, edit);
+    AssembledPipeline costed = assemblePipeline(config, registry, edit);
     timing["map_build"] = msSince(t0) - soil_ms;
     timing["soil_overlay"] = soil_ms;
     return costed;
@@ -72,8 +74,9 @@ std::string fusionFormula(const CostModel& model) {
     sum += (sum.empty() ? "" : " + ") + hosts::formatValue(t.fuse_weight) + "·" +
            model.layersOf(i).cost;
   }
-  return "C_total = " + (sum.empty() ? std::string("0") : sum) + "; lethal where C_total ≥ C_high = " +
-         hosts::formatValue(model.fusion().c_high) + ", a term's hard limit holds, or an obstacle";
+  return "C_total = " + (sum.empty() ? std::string("0") : sum) +
+         "; lethal where C_total ≥ C_high = " + hosts::formatValue(model.fusion().c_high) +
+         ", a term's hard limit holds, or an obstacle";
 }
 
 // Panel (a) shows the soil layer the fusion uses: the nominal map when the term plans with it.
@@ -87,29 +90,36 @@ std::string figureNote(const Options& o, const PipelineConfig& config, const Ter
   const GridGeometry& g = map.geometry();
   std::string source = config.map.type;
   if (config.map.type == "files")
-    source += " " + std::filesystem::path(config.map.params.string("elevation")).filename().string();
-  const std::string soil = o.soil_seed ? "synthetic (--soil-from-synthetic " +
-                                             std::to_string(*o.soil_seed) + ")"
-                                       : "from the map";
+    source +=
+        " " + std::filesystem::path(config.map.params.string("elevation")).filename().string();
+  const std::string soil =
+      o.soil_seed ? "synthetic (--soil-from-synthetic " + std::to_string(*o.soil_seed) + ")"
+                  : "from the map";
   return "map: " + source + ", " + std::to_string(g.nx()) + " × " + std::to_string(g.ny()) +
-         " cells of " + hosts::formatValue(g.resolution()) + " m;  vehicle: " + config.vehicle.name +
-         ";  soil: " + soil + ";  config: " + config.file.filename().string();
+         " cells of " + hosts::formatValue(g.resolution()) +
+         " m;  vehicle: " + config.vehicle.name + ";  soil: " + soil +
+         ";  config: " + config.file.filename().string();
 }
 
 // Every layer as GeoTIFF (floats) and PNG preview, then the two figures. Returns the file names.
 std::vector<std::string> writeAll(const Options& o, const PipelineConfig& config,
-                                  const hosts::CostedMap& c, const hosts::OutputDirectory& out,
+                                  const AssembledPipeline& c, const hosts::OutputDirectory& out,
                                   json& timing) {
   std::vector<std::string> files;
   const TerrainMap& map = *c.map;
   auto t = Clock::now();
-  for (const auto& name : map.layerNames())
-    if (map.hasFloatLayer(name)) writeGeoTiff(map, name, out.path(name + ".tif")), files.push_back(name + ".tif");
+  for (const auto& name : map.layerNames()) {
+    if (!map.hasFloatLayer(name)) continue;  // labels have no GeoTIFF writer; their PNG follows
+    writeGeoTiff(map, name, out.path(name + ".tif"));
+    files.push_back(name + ".tif");
+  }
   timing["geotiff_write"] = msSince(t);
   t = Clock::now();
   for (const auto& name : map.layerNames()) {
-    if (map.hasFloatLayer(name)) hosts::writeFloatPreview(map, name, out.path(name + ".png"));
-    else hosts::writeLabelPreview(map, name, out.path(name + ".png"));
+    if (map.hasFloatLayer(name))
+      hosts::writeFloatPreview(map, name, out.path(name + ".png"));
+    else
+      hosts::writeLabelPreview(map, name, out.path(name + ".png"));
     files.push_back(name + ".png");
   }
   timing["png_write"] = msSince(t);
@@ -128,8 +138,12 @@ std::vector<std::string> writeAll(const Options& o, const PipelineConfig& config
 json labelStats(const LabelLayer& labels) {
   std::vector<std::size_t> counts(labels.legend.size(), 0);
   std::size_t unknown = 0;
-  for (std::int32_t v : labels.data())
-    v >= 0 && std::size_t(v) < counts.size() ? ++counts[std::size_t(v)] : ++unknown;
+  for (std::int32_t v : labels.data()) {
+    if (v >= 0 && std::size_t(v) < counts.size())
+      ++counts[std::size_t(v)];
+    else
+      ++unknown;
+  }
   json fractions = json::object();
   const double n = double(labels.data().size());
   for (std::size_t i = 0; i < counts.size(); ++i) fractions[labels.legend[i]] = counts[i] / n;
@@ -143,16 +157,19 @@ json summarize(const Options& o, const PipelineConfig& config, const TerrainMap&
   for (const auto& name : map.layerNames())
     layers[name] = map.hasFloatLayer(name) ? hosts::layerStats(map.floatLayer(name))
                                            : labelStats(map.labelLayer(name));
-  json soil = o.soil_seed ? json{{"source", "synthetic"}, {"seed", *o.soil_seed}}
-                          : json{{"source", "map"}};
+  json soil =
+      o.soil_seed ? json{{"source", "synthetic"}, {"seed", *o.soil_seed}} : json{{"source", "map"}};
   std::sort(files.begin(), files.end());
   return {{"outcome", "success"},
           {"config", config.file.string()},
           {"out", std::filesystem::absolute(o.out).lexically_normal().string()},
           {"seed", config.seed},
           {"vehicle", config.vehicle.name},
-          {"map", {{"source", config.map.type}, {"cells", {g.nx(), g.ny()}},
-                   {"resolution_m", g.resolution()}, {"origin", {g.origin().x(), g.origin().y()}}}},
+          {"map",
+           {{"source", config.map.type},
+            {"cells", {g.nx(), g.ny()}},
+            {"resolution_m", g.resolution()},
+            {"origin", {g.origin().x(), g.origin().y()}}}},
           {"soil", soil},
           {"layers", layers},
           {"files", files},
@@ -164,8 +181,9 @@ json summarize(const Options& o, const PipelineConfig& config, const TerrainMap&
 Action addCostmapCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "costmap",
-      "Compute a config's cost maps and draw them: every layer as GeoTIFF and PNG, and the "
-      "paper's Fig. 5 (soil + slope -> fused cost) and Fig. 2 (soil cost over k_c, k_phi)");
+      "Compute a config's cost maps and draw them: every layer as GeoTIFF and PNG, the paper's "
+      "cost-fusion figure (fig5_costs.png: soil + slope -> fused cost) and its Fig. 2 "
+      "(fig2_soil_surface.png: soil cost over k_c, k_phi)");
   auto o = std::make_shared<Options>();
   cmd->add_option("CONFIG", o->config, "Pipeline config (YAML)")->required();
   cmd->add_option("--out", o->out, "Write the GeoTIFFs and PNGs here (replaced as a whole)")
@@ -187,12 +205,13 @@ Action addCostmapCommand(CLI::App& app) {
     if (o->seed) config.seed = *o->seed;
     hosts::OutputDirectory out(o->out);  // before the work: an unwritable --out fails fast
     json timing = json::object();
-    hosts::CostedMap costed = assemble(*o, config, registry, timing);
+    AssembledPipeline costed = assemble(*o, config, registry, timing);
     const auto t1 = Clock::now();
-    costed.cost_model.updateAll(*costed.map);
+    costed.cost_model.updateAll(*costed.map);  // timed on its own: assembly computed it once
     timing["cost_update"] = msSince(t1);
     for (const auto& t : costed.cost_model.terms())
-      for (const auto& w : t.term->warnings()) std::cerr << "warning: " << t.name << ": " << w << "\n";
+      for (const auto& w : t.term->warnings())
+        std::cerr << "warning: " << t.name << ": " << w << "\n";
     std::vector<std::string> files = writeAll(*o, config, costed, out, timing);
     out.commit();
     timing["total"] = msSince(t0);

@@ -17,7 +17,7 @@ void printTable(const PluginRegistry& registry) {
       std::cout << "    " << std::setw(24) << p.name << std::setw(12) << toString(p.type)
                 << std::setw(14)
                 << (p.default_value ? formatParamValue(*p.default_value) : std::string("required"))
-                << std::setw(20) << p.allowedRange() << p.doc << "\n";
+                << std::setw(20) << p.allowedRange() << "  " << p.doc << "\n";
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "layer_stats.hpp"
 #include "output_directory.hpp"
 #include "tp/config/pipeline_config.hpp"
 #include "tp/io/geotiff_io.hpp"
@@ -22,27 +23,12 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Statistics over the finite cells; unknown (NaN) and infinite (obstacle) cells are counted.
-json layerStats(const FloatLayer& layer) {
-  double lo = INFINITY, hi = -INFINITY, sum = 0;
-  std::size_t finite = 0, infinite = 0, unknown = 0;
-  for (float v : layer.data()) {
-    if (std::isnan(v)) ++unknown;
-    else if (std::isinf(v)) ++infinite;
-    else lo = std::min<double>(lo, v), hi = std::max<double>(hi, v), sum += v, ++finite;
-  }
-  const double n = double(layer.data().size());
-  json s{{"known_fraction", 1.0 - unknown / n}, {"infinite_fraction", infinite / n}};
-  if (finite) s.update({{"min", lo}, {"max", hi}, {"mean", sum / finite}});
-  return s;
-}
-
 json summarize(const PipelineConfig& config, const AssembledPipeline& p, double build_ms,
                double cost_ms) {
   const GridGeometry& g = p.map->geometry();
   json layers = json::object();
   for (const auto& name : p.map->layerNames())
-    if (p.map->hasFloatLayer(name)) layers[name] = layerStats(p.map->floatLayer(name));
+    if (p.map->hasFloatLayer(name)) layers[name] = hosts::layerStats(p.map->floatLayer(name));
   json terms = json::array();
   for (const auto& t : p.cost_model.terms()) terms.push_back({{"name", t.name}, {"weight", t.weight}});
   return {{"outcome", "success"},
@@ -86,7 +72,7 @@ Action addRunCommand(CLI::App& app) {
     AssembledPipeline p = assemblePipeline(config, registry);
     const double build_ms = msSince(t0);
     const auto t1 = Clock::now();
-    p.cost_model.updateAll(*p.map);
+    p.cost_model.updateAll(*p.map);  // timed on its own: the full rebuild of every cost layer
     for (const auto& t : p.cost_model.terms())
       for (const auto& w : t.term->warnings()) std::cerr << "warning: " << t.name << ": " << w << "\n";
     const json summary = summarize(config, p, build_ms, msSince(t1));

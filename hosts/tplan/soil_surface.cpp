@@ -78,9 +78,8 @@ hosts::LogHeatMap soilSurface(const PipelineConfig& config) {
   m.x = kKc;
   m.y = kKphi;
   m.title = "Soil cost over the Bekker moduli: " + v.name + ", n = 1";
-  m.subtitle = modelFormula(model) +
-               format(";  W = %.0f N per wheel, R = %.3g m, b = %.3g m", wheel.load,
-                      wheel.radius, wheel.width);
+  m.subtitle = modelFormula(model) + format(";  W = %.0f N per wheel, R = %.3g m, b = %.3g m",
+                                            wheel.load, wheel.radius, wheel.width);
   m.value_label = "soil cost C_soil = min(1, z/R), nominal [1]";
   m.hatch_label = format("z/R ≥ sinkage_limit = %.2g: lethal for this vehicle", v.sinkage_limit);
   m.range = {0.0, 1.0};  // C_soil is bounded: a fixed scale compares vehicles and models

@@ -16,8 +16,8 @@ namespace tp {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using nlohmann::json;
+using ::testing::HasSubstr;
 
 std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
 
@@ -25,11 +25,15 @@ std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " 
 std::string syntheticConfig() {
   const std::string src = test::sourceDir();
   return "seed: 3\n"
-         "vehicle:\n  include: " + src + "/configs/vehicles/jackal.yaml\n"
+         "vehicle:\n  include: " +
+         src +
+         "/configs/vehicles/jackal.yaml\n"
          "map:\n  type: synthetic\n  cells_x: 80\n  cells_y: 60\n  resolution_m: 0.25\n"
          "  amplitude_m: 1.0\n  obstacle_density: 0.03\n"
          "cost_terms:\n"
-         "  - type: soil_bekker\n    table: " + src + "/configs/soils/paper.yaml\n"
+         "  - type: soil_bekker\n    table: " +
+         src +
+         "/configs/soils/paper.yaml\n"
          "  - type: slope\n";
 }
 
@@ -67,9 +71,9 @@ TEST(CostmapCommand, WritesEveryLayerAsGeoTiffAndPngPlusBothFigures) {
   const json summary = runCostmap(config.string() + " --out " + out.string());
   ASSERT_EQ(summary["outcome"], "success");
 
-  const std::vector<std::string> floats{"elevation", "occupancy", "c_soil",    "c_soil_ucb",
-                                        "lethal_soil", "c_slope", "lethal_slope", "c_total",
-                                        "lethal"};
+  const std::vector<std::string> floats{"elevation",    "occupancy",   "c_soil",
+                                        "c_soil_ucb",   "lethal_soil", "c_slope",
+                                        "lethal_slope", "c_total",     "lethal"};
   std::set<std::string> expected{"soil_label.png", "fig5_costs.png", "fig2_soil_surface.png"};
   for (const auto& name : floats) expected.insert({name + ".tif", name + ".png"});
   EXPECT_EQ(filesIn(out), expected);
@@ -108,7 +112,8 @@ TEST(CostmapCommand, GeoTiffsRoundTripWithTheMapGeometryAndTheSummaryStatistics)
 TEST(CostmapCommand, BadConfigExits2AndLeavesNoOutput) {
   test::TempDir dir;
   const auto bad = dir.write("bad.yaml", "vehicle: [\n");
-  const auto r = test::runCommand(tplan("costmap " + bad.string() + " --out " + (dir / "maps").string()));
+  const auto r =
+      test::runCommand(tplan("costmap " + bad.string() + " --out " + (dir / "maps").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:2:1: YAML syntax error"));
   expectOnly(dir.path(), {"bad.yaml"});
@@ -119,8 +124,8 @@ TEST(CostmapCommand, UnwritableOutputDirectoryExits2AndLeavesNoOutput) {
   const auto config = dir.write("world.yaml", syntheticConfig());
   const auto blocker = dir.write("file", "not a directory\n");
   // Root ignores permissions, but not a regular file in the way of a directory.
-  const auto r = test::runCommand(tplan("costmap " + config.string() + " --out " +
-                                        (blocker / "maps").string()));
+  const auto r = test::runCommand(
+      tplan("costmap " + config.string() + " --out " + (blocker / "maps").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr(blocker.string()));
   expectOnly(dir.path(), {"world.yaml", "file"});
@@ -143,25 +148,28 @@ fs::path writeBareDem(const test::TempDir& dir) {
     for (int ix = 0; ix < 50; ++ix) h(ix, iy) = float(0.05 * ix * ix / 50.0 + 0.2 * iy);
   writeGeoTiff(dem, layers::kElevation, dir / "dem.tif");
   const std::string src = test::sourceDir();
-  return dir.write("dem.yaml",
-                   "vehicle:\n  include: " + src + "/configs/vehicles/rgator.yaml\n"
-                   "map:\n  type: files\n  elevation: dem.tif\n"
-                   "cost_terms:\n"
-                   "  - type: soil_bekker\n    table: " + src + "/configs/soils/paper.yaml\n"
-                   "  - type: slope\n");
+  return dir.write("dem.yaml", "vehicle:\n  include: " + src +
+                                   "/configs/vehicles/rgator.yaml\n"
+                                   "map:\n  type: files\n  elevation: dem.tif\n"
+                                   "cost_terms:\n"
+                                   "  - type: soil_bekker\n    table: " +
+                                   src +
+                                   "/configs/soils/paper.yaml\n"
+                                   "  - type: slope\n");
 }
 
 TEST(CostmapCommand, BareDemNeedsSyntheticSoilAndSaysSo) {
   test::TempDir dir;
   const auto config = writeBareDem(dir);
-  const auto r = test::runCommand(tplan("costmap " + config.string() + " --out " + (dir / "maps").string()));
+  const auto r =
+      test::runCommand(tplan("costmap " + config.string() + " --out " + (dir / "maps").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("'soil_label'"));
   EXPECT_THAT(r.err, HasSubstr("--soil-from-synthetic"));
   EXPECT_FALSE(fs::exists(dir / "maps"));
 
-  const json summary = runCostmap(config.string() + " --soil-from-synthetic 7 --out " +
-                                  (dir / "maps").string());
+  const json summary =
+      runCostmap(config.string() + " --soil-from-synthetic 7 --out " + (dir / "maps").string());
   ASSERT_EQ(summary["soil"]["source"], "synthetic");
   EXPECT_EQ(summary["soil"]["seed"], 7);
   EXPECT_EQ(summary["layers"]["soil_label"]["unknown_fraction"], 0.0);
@@ -175,9 +183,10 @@ TEST(CostmapCommand, RealDemGivesAGradedCostMap) {
   const fs::path data = test::sharedDataDir();
   if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
   test::TempDir dir;
-  const json summary =
-      runCostmap(test::sourceDir() + "/configs/costmap_bigtujunga.yaml --soil-from-synthetic 7 "
-                 "--out " + (dir / "maps").string());
+  const json summary = runCostmap(test::sourceDir() +
+                                  "/configs/costmap_bigtujunga.yaml --soil-from-synthetic 7 "
+                                  "--out " +
+                                  (dir / "maps").string());
   ASSERT_EQ(summary["outcome"], "success");
   const TerrainMap dem = readDemRaster(data / "dem" / "bigtujunga.tif");
   const TerrainMap back = readDemRaster(dir / "maps" / "c_total.tif", {layers::kCTotal});

@@ -20,15 +20,16 @@ TEST(RasterPixelSize, BigMapsShrinkToFitSmallOnesGrowByWholeFactors) {
 
 std::uint32_t pixel(cairo_surface_t* s, int x, int y) {
   cairo_surface_flush(s);
-  const auto* row = cairo_image_surface_get_data(s) + std::size_t(y) * cairo_image_surface_get_stride(s);
+  const auto* row =
+      cairo_image_surface_get_data(s) + std::size_t(y) * cairo_image_surface_get_stride(s);
   return reinterpret_cast<const std::uint32_t*>(row)[x];
 }
 
 TEST(RenderFloatRaster, NorthIsUpUnknownGreyObstacleBlack) {
   FloatLayer layer(2, 2, 0.0f);
-  layer(0, 1) = 1.0f;       // north-west cell: the top-left pixel, brightest
-  layer(1, 1) = kUnknown;   // north-east
-  layer(1, 0) = INFINITY;   // south-east
+  layer(0, 1) = 1.0f;      // north-west cell: the top-left pixel, brightest
+  layer(1, 1) = kUnknown;  // north-east
+  layer(1, 0) = INFINITY;  // south-east
   SurfacePtr s = renderFloatRaster(layer, {2, 2}, finiteRange(layer));
   EXPECT_EQ(pixel(s.get(), 0, 0), 0xfffde725u);  // viridis(1)
   EXPECT_EQ(pixel(s.get(), 0, 1), 0xff440154u);  // viridis(0)
@@ -55,7 +56,8 @@ TEST(OverlaySyntheticSoil, CoversTheMapWithTheSixSoilsAndDependsOnlyOnTheSeed) {
   EXPECT_EQ(a.legend.size(), 6u);
   EXPECT_EQ(a.nx(), 300);
   EXPECT_EQ(std::count(a.data().begin(), a.data().end(), kUnknownLabel), 0);
-  for (std::int32_t v = 0; v < 6; ++v) EXPECT_GT(std::count(a.data().begin(), a.data().end(), v), 0);
+  for (std::int32_t v = 0; v < 6; ++v)
+    EXPECT_GT(std::count(a.data().begin(), a.data().end(), v), 0);
   EXPECT_EQ(a.data(), b.data());
   EXPECT_NE(a.data(), c.data());
 }

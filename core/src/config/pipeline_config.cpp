@@ -228,7 +228,7 @@ const ParamSchema& costModelSchema() {
       numberParam("c_high", 1.0, "1", 0.0, 1.0e6, "a cell with c_total >= c_high is lethal"),
       numberParam("unknown_cost", 0.5, "1", 0.0, 1.0e6,
                   "c_total assumed for a cell whose cost is unknown (NaN); >= c_high forbids it"),
-      integerParam("quadrature_order", 3, 1, 8,
+      integerParam("quadrature_order", 2, 1, 8,
                    "Gauss-Legendre points per sub-interval of J(e) (exact to degree 2m-1)"),
   };
   return s;

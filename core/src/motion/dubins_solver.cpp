@@ -1,5 +1,6 @@
 #include "tp/motion/dubins_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -123,14 +124,14 @@ double middleCosine(Vec c) {
 }
 
 // The middle arc of an optimal CCC path exceeds pi (Dubins 1957), hence 2 pi - acos.
-DubinsPath pathLRL(const NormalForm& n, double cosine) {
-  const double p = kTwoPi - std::acos(cosine);
+double middleArc(double cosine) { return kTwoPi - std::acos(cosine); }
+
+DubinsPath pathLRL(const NormalForm& n, double p) {
   const double t = mod2Pi(ccwAngle(n.ea(), centresLL(n)) + 0.5 * p);
   return {DubinsWord::LRL, {t, p, mod2Pi(n.turn_left - t + p)}};
 }
 
-DubinsPath pathRLR(const NormalForm& n, double cosine) {
-  const double p = kTwoPi - std::acos(cosine);
+DubinsPath pathRLR(const NormalForm& n, double p) {
   const double t = mod2Pi(ccwAngle(centresRR(n), n.ea()) + 0.5 * p);
   return {DubinsWord::RLR, {t, p, mod2Pi(p - t - n.turn_left)}};
 }
@@ -175,34 +176,60 @@ double lowerBoundRSL(const NormalForm& n, double p) {
   return p + arcLowerBound(t) + arcLowerBound(mod2Pi(t + n.turn_left, 0.0));
 }
 
-// Which word is shortest. Words are tried in a fixed order and a later one must be strictly
-// shorter, so ties resolve the same way every time. LSL and RSR cost a square root each (their
-// arcs add up to a known turn); LSR and RSL are solved exactly only when lower bounds say they
-// can beat the best so far, and CCC words only when pi can (their middle arc alone exceeds pi).
+// Which word is shortest. LSL and RSR cost a square root each (their arcs add up to a known
+// turn). The other words get lower bounds first: the heading change bounds the arcs of LSR and
+// RSL, a rough atan2 tightens that, and a CCC word's middle arc alone exceeds pi. Then the
+// candidates whose bound can still win are solved exactly, most promising first, so that
+// usually only the winner pays for atan2. A later word must be strictly shorter, and the order
+// depends only on the input, so the answer is deterministic.
 struct Choice {
   double length;
   DubinsPath path;  // exact for every word but LSL and RSR, which build() completes
 };
 
+struct Candidate {
+  DubinsWord word;
+  double bound;
+  double middle;  // the straight (LSR, RSL) or the middle arc (CCC), in radii
+};
+
+DubinsPath solveExactly(const NormalForm& n, const Candidate& c) {
+  switch (c.word) {
+    case DubinsWord::RSL: return pathRSL(n, c.middle);
+    case DubinsWord::LSR: return pathLSR(n, c.middle);
+    case DubinsWord::RLR: return pathRLR(n, c.middle);
+    default: return pathLRL(n, c.middle);
+  }
+}
+
 Choice choose(const NormalForm& n) {
   Choice best{lengthLSL(n), {DubinsWord::LSL, {}}};
   if (const double l = lengthRSR(n); l < best.length) best = {l, {DubinsWord::RSR, {}}};
-  auto offer = [&best](const DubinsPath& path) {
-    if (const double l = path.length(); l < best.length) best = {l, path};
-  };
-  // The arcs of LSR and RSL differ by the heading change, so they add up to at least its
-  // smaller reading: a free first test before the rough bound.
+  Candidate candidates[4];
+  int count = 0;
   const double min_turn = std::min(n.turn_left, n.turn_right);
-  auto worthSolving = [&](double p, auto lowerBound) {
-    return p >= 0 && p + min_turn < best.length && lowerBound(n, p) < best.length;
-  };
-  if (const double p = innerTangent(centresRL(n)); worthSolving(p, lowerBoundRSL))
-    offer(pathRSL(n, p));
-  if (const double p = innerTangent(centresLR(n)); worthSolving(p, lowerBoundLSR))
-    offer(pathLSR(n, p));
+  if (const double p = innerTangent(centresRL(n)); p >= 0 && p + min_turn < best.length)
+    candidates[count++] = {DubinsWord::RSL, lowerBoundRSL(n, p), p};
+  if (const double p = innerTangent(centresLR(n)); p >= 0 && p + min_turn < best.length)
+    candidates[count++] = {DubinsWord::LSR, lowerBoundLSR(n, p), p};
   if (kPi < best.length) {
-    if (const double k = middleCosine(centresRR(n)); !std::isnan(k)) offer(pathRLR(n, k));
-    if (const double k = middleCosine(centresLL(n)); !std::isnan(k)) offer(pathLRL(n, k));
+    // The outer arcs of a CCC word differ from its middle arc p by the heading change
+    // (t - p + q = -turn_left for RLR and +turn_left for LRL, mod 2 pi).
+    auto ccc = [&](DubinsWord word, double k, double signed_turn) {
+      if (std::isnan(k)) return;
+      const double p = middleArc(k);
+      const double excess = mod2Pi(signed_turn + p, 0.0);
+      candidates[count++] = {word, p + std::min(excess, kTwoPi - excess), p};
+    };
+    ccc(DubinsWord::RLR, middleCosine(centresRR(n)), -n.turn_left);
+    ccc(DubinsWord::LRL, middleCosine(centresLL(n)), n.turn_left);
+  }
+  for (int i = 1; i < count; ++i)  // insertion sort: at most four
+    for (int j = i; j > 0 && candidates[j].bound < candidates[j - 1].bound; --j)
+      std::swap(candidates[j], candidates[j - 1]);
+  for (int i = 0; i < count && candidates[i].bound < best.length; ++i) {
+    const DubinsPath path = solveExactly(n, candidates[i]);
+    if (const double l = path.length(); l < best.length) best = {l, path};
   }
   return best;
 }

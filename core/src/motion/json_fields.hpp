@@ -11,6 +11,7 @@
 namespace tp::motion_json {
 
 using nlohmann::json;
+using nlohmann::ordered_json;  // for writing: fields in a readable order
 
 // A value as it appears in the file, cut short for a message.
 inline std::string shown(const json& v) {

@@ -10,7 +10,7 @@ namespace {
 
 using namespace motion_json;
 
-json segmentJson(const PrimitiveSegment& s) {
+ordered_json segmentJson(const PrimitiveSegment& s) {
   return {{"type", std::string(1, s.type)}, {"curvature", s.curvature}, {"length", s.length}};
 }
 
@@ -80,10 +80,10 @@ bool isNative(const json& j) {
 }
 
 ordered_json toNative(const StateLattice& lattice, const std::string& generator) {
-  json primitives = json::array();
+  ordered_json primitives = ordered_json::array();
   for (const auto& p : lattice.primitives()) {
     if (p.reverse()) continue;
-    json segs = json::array();
+    ordered_json segs = ordered_json::array();
     for (const auto& s : p.motion.segments) segs.push_back(segmentJson(s));
     primitives.push_back({{"id", primitives.size()},
                           {"start_heading", p.start_heading},

@@ -52,11 +52,15 @@ Word word4(const char* t, double a, double b, double c, double d) {
 
 // Each base formula returns true and fills `w` when its word exists for frame f and is
 // strictly shorter than `bound`. Names follow the paper: p/m = forward/reverse, u = cusp.
+// Before its atan2 each checks a lower bound: the arcs of a word must turn the heading by phi,
+// so |t| + |v| is at least the smallest |phi + c + 2 pi k| for the word's fixed turn c.
+double turnBound(double phi_plus_fixed) { return std::abs(wrapPi(phi_plus_fixed)); }
 
 bool LpSpLp(const Frame& f, double bound, Word& w) {  // 8.1
   const double xi = f.x - f.s, eta = f.y - 1.0 + f.c;
   const double u = std::sqrt(xi * xi + eta * eta);
-  if (u >= bound) return false;
+  if (u + std::abs(f.phi) >= bound) return false;  // t + v = phi (mod 2 pi)
+  if (eta < 0 && !(xi > 0 && -eta <= kZero * xi)) return false;  // atan2 would be < -kZero
   const double t = std::atan2(eta, xi);
   if (t < -kZero) return false;
   const double v = wrapPi(f.phi - t);
@@ -70,7 +74,7 @@ bool LpSpRp(const Frame& f, double bound, Word& w) {  // 8.2
   const double u1sq = xi * xi + eta * eta;
   if (u1sq < 4.0) return false;
   const double u = std::sqrt(u1sq - 4.0);
-  if (u >= bound) return false;
+  if (u + std::abs(f.phi) >= bound) return false;  // t - v = phi
   // atan2(eta, xi) + atan2(2, u) as one complex product
   const double t = std::atan2(2.0 * xi + eta * u, xi * u - 2.0 * eta);
   const double v = wrapPi(t - f.phi);
@@ -84,7 +88,7 @@ bool LpRmL(const Frame& f, double bound, Word& w) {  // 8.3 and 8.4
   const double u1 = std::sqrt(xi * xi + eta * eta);
   if (u1 > 4.0) return false;
   const double u = -2.0 * std::asin(0.25 * u1);
-  if (-u >= bound) return false;
+  if (-u + turnBound(f.phi + u) >= bound) return false;  // t + v = phi + u
   const double t = wrapPi(std::atan2(eta, xi) + 0.5 * u + kPi);
   const double v = wrapPi(f.phi - t + u);
   if (t < -kZero || u > kZero) return false;
@@ -108,7 +112,7 @@ bool LpRupLumRm(const Frame& f, double bound, Word& w) {  // 8.7
   const double rho = 0.25 * (2.0 + std::sqrt(xi * xi + eta * eta));
   if (rho > 1.0) return false;
   const double u = std::acos(rho);
-  if (2.0 * u >= bound) return false;
+  if (2.0 * u + turnBound(f.phi + 2.0 * u) >= bound) return false;  // t - v = phi + 2u
   const double cu = rho, su = std::sqrt(std::max(0.0, 1.0 - rho * rho));
   double t, v;  // delta = 2u
   tauOmega(u, -u, su, cu, 2.0 * su * cu, cu * cu - su * su, cu, xi, eta, f.phi, t, v);
@@ -122,7 +126,7 @@ bool LpRumLumRp(const Frame& f, double bound, Word& w) {  // 8.8
   const double rho = (20.0 - xi * xi - eta * eta) / 16.0;
   if (rho < 0.0 || rho > 1.0) return false;
   const double u = -std::acos(rho);  // in [-pi/2, 0] since rho >= 0
-  if (-2.0 * u >= bound) return false;
+  if (-2.0 * u + std::abs(f.phi) >= bound) return false;  // t - v = phi
   const double cu = rho, su = -std::sqrt(std::max(0.0, 1.0 - rho * rho));
   double t, v;  // delta = 0
   tauOmega(u, u, su, cu, 0.0, 1.0, cu, xi, eta, f.phi, t, v);
@@ -137,7 +141,7 @@ bool LpRmSmLm(const Frame& f, double bound, Word& w) {  // 8.9
   if (rho2 < 4.0) return false;
   const double r = std::sqrt(rho2 - 4.0);
   const double u = 2.0 - r;
-  if (u > kZero || kHalfPi - u >= bound) return false;
+  if (u > kZero || kHalfPi - u + turnBound(f.phi - kHalfPi) >= bound) return false;
   // atan2(eta, xi) + atan2(r, -2) as one complex product
   const double t = std::atan2(xi * r - 2.0 * eta, -2.0 * xi - eta * r);
   const double v = wrapPi(f.phi - kHalfPi - t);
@@ -151,7 +155,7 @@ bool LpRmSmRm(const Frame& f, double bound, Word& w) {  // 8.10
   const double rho = std::sqrt(xi * xi + eta * eta);
   if (rho < 2.0) return false;
   const double u = 2.0 - rho;
-  if (kHalfPi - u >= bound) return false;
+  if (kHalfPi - u + turnBound(f.phi - kHalfPi) >= bound) return false;  // t - v = phi - pi/2
   const double t = std::atan2(xi, -eta);
   const double v = wrapPi(t + kHalfPi - f.phi);
   if (t < -kZero || v > kZero) return false;
@@ -164,7 +168,7 @@ bool LpRmSLmRp(const Frame& f, double bound, Word& w) {  // 8.11
   const double rho2 = xi * xi + eta * eta;
   if (rho2 < 4.0) return false;
   const double u = 4.0 - std::sqrt(rho2 - 4.0);
-  if (u > kZero || kPi - u >= bound) return false;
+  if (u > kZero || kPi - u + std::abs(f.phi) >= bound) return false;  // t - v = phi
   const double t = wrapPi(std::atan2((4.0 - u) * xi - 2.0 * eta, -2.0 * xi + (u - 4.0) * eta));
   const double v = wrapPi(t - f.phi);
   if (t < -kZero || v < -kZero) return false;

@@ -46,8 +46,8 @@ SmacShape shapeOf(const Primitive& motion) {
   return s;
 }
 
-json posesOf(const Primitive& motion) {
-  json poses = json::array();
+ordered_json posesOf(const Primitive& motion) {
+  ordered_json poses = ordered_json::array();
   const Path samples = samplePrimitive(motion, kPoseStep);
   for (std::size_t i = 1; i < samples.size(); ++i) {  // Smac leaves the start pose out
     const Pose2& p = samples[i].pose;
@@ -129,7 +129,7 @@ ReadPrimitive readPrimitive(const json& j, const std::vector<double>& headings, 
 bool isSmac(const json& j) { return j.is_object() && j.contains("lattice_metadata"); }
 
 ordered_json toSmac(const StateLattice& lattice) {
-  json primitives = json::array();
+  ordered_json primitives = ordered_json::array();
   for (const auto& p : lattice.primitives()) {
     if (p.reverse()) continue;
     const SmacShape s = shapeOf(p.motion);
@@ -148,7 +148,7 @@ ordered_json toSmac(const StateLattice& lattice) {
   }
   // Smac's planner reverses "ackermann" primitives itself; "diff" would promise in-place
   // rotations that a curvature-bounded lattice does not have.
-  const json metadata = {{"motion_model", "ackermann"},
+  const ordered_json metadata = {{"motion_model", "ackermann"},
                          {"turning_radius", lattice.minTurningRadius()},
                          {"grid_resolution", lattice.resolution()},
                          {"num_of_headings", lattice.headings().size()},

@@ -35,9 +35,11 @@ std::shared_ptr<T> makePlugin(const PluginRegistry& registry, const PluginSlot& 
 
 }  // namespace
 
-AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry) {
+AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
+                                   const MapEdit& edit_map) {
   AssembledPipeline p;
   p.map = std::make_unique<TerrainMap>(buildMap(config.map, config.seed));
+  if (edit_map) edit_map(*p.map);
   std::vector<CostTermInstance> terms;
   for (const auto& slot : config.cost_terms) {
     auto term = makePlugin<CostTerm>(registry, slot, contextFor(config, slot));
@@ -47,6 +49,10 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   const FusionParams fusion{config.cost_model.number("c_high"),
                             config.cost_model.number("unknown_cost")};
   p.cost_model = CostModel(std::move(terms), *p.map, fusion);
+  p.cost_model.updateAll(*p.map);
+  p.evaluator = std::make_unique<EdgeEvaluator>(
+      *p.map, p.cost_model, config.vehicle,
+      EdgeEvaluatorParams{int(config.cost_model.integer("quadrature_order"))});
   if (config.primitives)
     p.primitives = makePlugin<PrimitiveSet>(registry, *config.primitives,
                                             contextFor(config, *config.primitives));
@@ -55,6 +61,7 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
     static_cast<PluginContext&>(c) = contextFor(config, slot);
     c.map = p.map.get();
     c.primitives = p.primitives.get();
+    c.evaluator = p.evaluator.get();
     return c;
   };
   if (config.global_planner)
@@ -64,6 +71,12 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
     p.local_repairer = makePlugin<LocalRepairer>(registry, *config.local_repairer,
                                                  plannerContext(*config.local_repairer));
   return p;
+}
+
+std::map<std::string, CellRegion> applyMapChanges(AssembledPipeline& p) {
+  auto changed = p.cost_model.update(*p.map);
+  p.evaluator->onMapChanged(changed);
+  return changed;
 }
 
 }  // namespace tp

@@ -30,7 +30,7 @@ TEST(PipelineConfig, LoadsAValidConfig) {
   ASSERT_TRUE(c.start && c.goal);
   EXPECT_DOUBLE_EQ(c.goal->y, 12.0);
   EXPECT_EQ(c.map.type, "synthetic");
-  EXPECT_EQ(c.cost_model.integer("quadrature_order"), 3);
+  EXPECT_EQ(c.cost_model.integer("quadrature_order"), 2);
 }
 
 TEST(PipelineConfig, UnknownKeyIsReportedWithLineColumnAndSuggestion) {

@@ -1,0 +1,5 @@
+add_library(tp_vd_rrt_star_parts STATIC terrain_sampler.cpp alias_table.cpp rrt_tree.cpp)
+target_include_directories(tp_vd_rrt_star_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tp_vd_rrt_star_parts PUBLIC tp_core)
+tp_add_plugin(vd_rrt_star vd_rrt_star.cpp)
+target_link_libraries(tp_plugin_vd_rrt_star PRIVATE tp_vd_rrt_star_parts)

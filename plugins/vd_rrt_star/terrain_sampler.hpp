@@ -1,0 +1,35 @@
+#pragma once
+
+#include <vector>
+
+#include "alias_table.hpp"
+#include "tp/map/terrain_map.hpp"
+
+namespace tp::rrt {
+
+// Roulette sampling of cells with weight 1 / (1 + c_total) (0 for lethal cells), paper
+// Algorithm 1. Two levels of alias tables, over blocks of cells and within each block, so a
+// map change rebuilds only the blocks it touches plus the small top table.
+class TerrainSampler {
+ public:
+  static constexpr int kBlock = 32;
+
+  TerrainSampler() = default;
+  TerrainSampler(const FloatLayer& c_total, const FloatLayer& lethal);
+  // Rebuilds the blocks that intersect `changed`.
+  void update(const FloatLayer& c_total, const FloatLayer& lethal, const CellRegion& changed);
+
+  bool empty() const { return top_.empty(); }
+  // u1..u3 uniform in [0, 1).
+  CellIndex draw(double u1, double u2, double u3, double u4) const;
+
+ private:
+  void buildBlock(const FloatLayer& c_total, const FloatLayer& lethal, int bx, int by);
+  void buildTop();
+
+  int nx_ = 0, ny_ = 0, bnx_ = 0, bny_ = 0;
+  std::vector<AliasTable> blocks_;
+  AliasTable top_;
+};
+
+}  // namespace tp::rrt

@@ -1,0 +1,209 @@
+#include "vd_rrt_star.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tp/motion/primitive_sampler.hpp"
+#include "tp/motion/state_lattice.hpp"
+#include "tp/plugins/plugin_export.hpp"
+
+namespace tp::plugins {
+
+using rrt::TreeNode;
+
+ParamSchema VdRrtStar::schema() {
+  return {
+      numberParam("goal_bias", 0.05, "1", 0.0, 1.0, "probability of sampling the goal"),
+      numberParam("gamma_m", 0.0, "m", 0.0, 1e6,
+                  "rewiring constant gamma of r(n) = gamma sqrt(log n / n); 0 = from the map area"),
+      numberParam("max_edge_m", 5.0, "m", 0.1, 1e4, "samples farther than this are pulled closer"),
+      integerParam("max_neighbours", 30, 1, 1000, "near nodes considered per sample"),
+      boolParam("snap_to_lattice", true, "nodes are lattice states of the primitive set"),
+      integerParam("max_iterations", 0, 0, 1e12, "iteration budget; 0 = only the time budget"),
+  };
+}
+
+void VdRrtStar::configure(const PlannerContext& c) {
+  if (!c.map || !c.primitives || !c.evaluator)
+    throw InputError("vd_rrt_star needs a map, a primitive set and the edge evaluator");
+  context_ = c;
+  goal_bias_ = c.params.number("goal_bias");
+  max_edge_ = c.params.number("max_edge_m");
+  max_neighbours_ = std::size_t(c.params.integer("max_neighbours"));
+  snap_ = c.params.boolean("snap_to_lattice");
+  max_iterations_ = std::uint64_t(c.params.integer("max_iterations"));
+  const Eigen::Vector2d size = c.map->geometry().size();
+  // RRT*'s bound for d = 2: gamma > 2 (1 + 1/d)^(1/d) (area / zeta_d)^(1/d), zeta_2 = pi.
+  gamma_ = c.params.number("gamma_m");
+  if (gamma_ == 0.0) gamma_ = 2.0 * std::sqrt(1.5) * std::sqrt(size.x() * size.y() / M_PI);
+  rng_.seed(c.seed);
+  sampler_ = rrt::TerrainSampler(c.map->floatLayer(layers::kCTotal), c.map->floatLayer(kLethalLayer));
+}
+
+double VdRrtStar::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
+
+double VdRrtStar::radius(std::size_t n) const {
+  const double nn = double(std::max<std::size_t>(n, 2));
+  return std::min(max_edge_, gamma_ * std::sqrt(std::log(nn) / nn));
+}
+
+struct VdRrtStar::Search {
+  rrt::RrtTree tree;
+  std::size_t goal_node = TreeNode::kNoParent;
+  double best = INFINITY;
+};
+
+Pose2 VdRrtStar::sample(Search&, const Pose2& goal) {
+  if (uniform() < goal_bias_) return goal;
+  const CellIndex c = sampler_.draw(uniform(), uniform(), uniform(), uniform());
+  const GridGeometry& g = context_.map->geometry();
+  const Eigen::Vector2d p = g.origin() + Eigen::Vector2d(c.ix + uniform(), c.iy + uniform()) * g.resolution();
+  return {p.x(), p.y(), -M_PI + 2.0 * M_PI * uniform()};
+}
+
+std::optional<PlanStatus> VdRrtStar::checkEndpoints(const PlanRequest& r) const {
+  const GridGeometry& g = context_.map->geometry();
+  if (!g.containsWorld(r.start.position()))
+    return PlanStatus{PlanOutcome::start_off_map, "the start is off the map"};
+  if (!g.containsWorld(r.goal.position()))
+    return PlanStatus{PlanOutcome::goal_off_map, "the goal is off the map"};
+  const auto s = context_.evaluator->checkPose(r.start);
+  if (!s.admissible) return PlanStatus{PlanOutcome::start_lethal, "the start is not drivable: " + s.reason};
+  const auto e = context_.evaluator->checkPose(r.goal);
+  if (!e.admissible) return PlanStatus{PlanOutcome::goal_lethal, "the goal is not drivable: " + e.reason};
+  return std::nullopt;
+}
+
+namespace {
+
+double euclid(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// The edge from `from` to `to`, priced; nullopt when it cannot be driven.
+std::optional<std::pair<Primitive, double>> connect(const PlannerContext& c, const Pose2& from,
+                                                    const Pose2& to) {
+  auto p = c.primitives->steer(from, to);
+  if (!p) return std::nullopt;
+  const EdgeEvaluation e = c.evaluator->evaluate(*p);
+  if (!e.admissible) return std::nullopt;
+  return std::make_pair(std::move(*p), e.cost);
+}
+
+Path extractPath(const rrt::RrtTree& tree, std::size_t goal) {
+  std::vector<std::size_t> chain;
+  for (std::size_t i = goal; tree[i].parent != TreeNode::kNoParent; i = tree[i].parent) chain.push_back(i);
+  Path path;
+  double s = 0.0;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    Path piece = samplePrimitive(tree[*it].edge, 0.05);
+    // The shared node is kept from the edge that leaves it: a sample carries the curvature of
+    // the motion that follows it.
+    if (!path.empty() && !piece.empty()) path.pop_back();
+    for (auto& q : piece) q.s += s, path.push_back(q);
+    s += tree[*it].edge.length();
+  }
+  return path;
+}
+
+}  // namespace
+
+PlanResult VdRrtStar::plan(const PlanRequest& request) {
+  PlanResult result;
+  if (auto bad = checkEndpoints(request)) {
+    result.status = *bad;
+    return result;
+  }
+  PlanBudget budget = request.budget;
+  budget.start();
+  Search s;
+  s.tree.add({request.start, TreeNode::kNoParent, 0.0, {}, 0.0, {}});
+  std::uint64_t it = 0;
+  double first_s = NAN;
+  for (; !budget.cancelled() && !budget.timeUp() && !(max_iterations_ && it >= max_iterations_) &&
+         !budget.iterationsUp(it);
+       ++it) {
+    Pose2 q = sample(s, request.goal);
+    const bool to_goal = q.x == request.goal.x && q.y == request.goal.y;
+    const std::size_t near = s.tree.nearest(q, 1).front();
+    const double d = euclid(s.tree[near].pose, q);
+    if (!to_goal && d > max_edge_) {
+      const double f = max_edge_ / d;
+      q.x = s.tree[near].pose.x + f * (q.x - s.tree[near].pose.x);
+      q.y = s.tree[near].pose.y + f * (q.y - s.tree[near].pose.y);
+    }
+    if (!to_goal && snap_) {
+      const StateLattice& lattice = context_.primitives->lattice();
+      q = lattice.pose(lattice.nearestState(q));
+    }
+    std::vector<std::size_t> cand = s.tree.within(q, radius(s.tree.size()));
+    if (cand.empty()) cand.push_back(near);
+    if (cand.size() > max_neighbours_) cand.resize(max_neighbours_);
+    // Choose the parent: cheapest cost-to-come plus J of the edge. The steering length bounds J
+    // from below (J >= length) and costs no collision check, so candidates are tried in order of
+    // that bound and the search stops once the bound exceeds the best found.
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t c : cand)
+      if (c != s.goal_node)
+        order.push_back({s.tree[c].cost + context_.primitives->distance(s.tree[c].pose, q), c});
+    std::sort(order.begin(), order.end());
+    std::size_t parent = TreeNode::kNoParent;
+    std::optional<std::pair<Primitive, double>> best_edge;
+    double best_cost = to_goal ? s.best : INFINITY;
+    for (const auto& [bound, c] : order) {
+      if (bound >= best_cost) break;
+      auto e = connect(context_, s.tree[c].pose, q);
+      if (e && s.tree[c].cost + e->second < best_cost)
+        best_cost = s.tree[c].cost + e->second, parent = c, best_edge = std::move(e);
+    }
+    if (parent == TreeNode::kNoParent) continue;
+    std::size_t added;
+    if (to_goal && s.goal_node != TreeNode::kNoParent) {
+      s.tree.reparent(s.goal_node, parent, std::move(best_edge->first), best_edge->second);
+      added = s.goal_node;
+    } else {
+      added = s.tree.add({q, parent, best_cost, std::move(best_edge->first), best_edge->second, {}});
+      if (to_goal) s.goal_node = added;
+    }
+    // Rewire the neighbourhood through the new node (never through the goal).
+    if (added != s.goal_node)
+      for (std::size_t c : cand) {
+        if (c == parent || c == added) continue;
+        if (s.tree[added].cost + euclid(s.tree[added].pose, s.tree[c].pose) >= s.tree[c].cost ||
+            s.tree[added].cost + context_.primitives->distance(s.tree[added].pose, s.tree[c].pose) >=
+                s.tree[c].cost)
+          continue;
+        auto e = connect(context_, s.tree[added].pose, s.tree[c].pose);
+        if (e && s.tree[added].cost + e->second < s.tree[c].cost)
+          s.tree.reparent(c, added, std::move(e->first), e->second);
+      }
+    if (s.goal_node != TreeNode::kNoParent && s.tree[s.goal_node].cost < s.best - 1e-12) {
+      s.best = s.tree[s.goal_node].cost;
+      if (std::isnan(first_s)) first_s = budget.elapsedSeconds(), result.stats["first_solution_cost"] = s.best;
+      if (request.on_improvement) request.on_improvement(budget.elapsedSeconds(), s.best);
+      if (request.stop_at_first_solution) {
+        ++it;
+        break;
+      }
+    }
+  }
+  result.stats["iterations"] = double(it);
+  result.stats["nodes"] = double(s.tree.size());
+  if (s.goal_node == TreeNode::kNoParent) {
+    const bool out_of_time = budget.timeUp();
+    result.status = budget.cancelled() ? PlanStatus{PlanOutcome::cancelled, "cancelled"}
+                    : out_of_time
+                        ? PlanStatus{PlanOutcome::timed_out, "no path found within " + std::to_string(budget.seconds()) + " s"}
+                        : PlanStatus{PlanOutcome::no_path, "no path found in " + std::to_string(it) + " iterations"};
+    return result;
+  }
+  result.status = PlanStatus::success();
+  result.stats["first_solution_s"] = first_s;
+  result.cost = s.tree[s.goal_node].cost;
+  result.path = extractPath(s.tree, s.goal_node);
+  result.length_m = result.path.empty() ? 0.0 : result.path.back().s;
+  return result;
+}
+
+}  // namespace tp::plugins
+
+TP_PLUGIN(tp::GlobalPlanner, tp::plugins::VdRrtStar, "vd_rrt_star", "0.1.0",
+          "terrain-aware RRT* on lattice states with exact steering (paper Algorithm 1)")
