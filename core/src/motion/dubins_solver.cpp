@@ -146,15 +146,16 @@ DubinsPath sameSidePath(DubinsWord word, Vec ea, Vec w, double total) {
 }
 
 // atan2 within 2e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1] plus octant symmetry), for
-// bounds only: a fifth of the cost of std::atan2.
+// bounds only: a fifth of the cost of std::atan2. The octant is folded back with arithmetic,
+// not branches: the signs are random, and mispredictions would cost more than the polynomial.
 double roughAtan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double hi = std::max(ax, ay), lo = std::min(ax, ay);
   const double m = hi > 0 ? lo / hi : 0.0, m2 = m * m;
   double r = ((((0.0208351 * m2 - 0.0851330) * m2 + 0.1801410) * m2 - 0.3302995) * m2 + 0.9998660) * m;
-  if (ay > ax) r = 0.5 * kPi - r;
-  if (x < 0) r = kPi - r;
-  return y < 0 ? -r : r;
+  r += double(ay > ax) * (0.5 * kPi - 2.0 * r);
+  r += double(x < 0) * (kPi - 2.0 * r);
+  return std::copysign(r, y);
 }
 
 // A lower bound on an arc angle known to within kRough, safe across the 0 / 2 pi seam.

@@ -98,10 +98,11 @@ TEST(PipelineConfig, UnknownPluginTypeListsTheKnownOnes) {
                         "cost_term types: attitude, slope, soil_bekker); did you mean 'slope'?"));
 }
 
-TEST(PipelineConfig, UnknownGlobalPlannerSaysThereAreNoneYet) {
+TEST(PipelineConfig, UnknownGlobalPlannerListsTheKnownPlanners) {
   TempDir dir;
-  EXPECT_THAT(configErrors(dir, valid() + "global_planner: {type: vd_rrt_star}\n"),
-              HasSubstr("unknown global_planner type 'vd_rrt_star' (known global_planner types: "));
+  EXPECT_THAT(configErrors(dir, valid() + "global_planner: {type: vd_rrt_str}\n"),
+              HasSubstr("unknown global_planner type 'vd_rrt_str' (known global_planner types: "
+                        "vd_rrt_star); did you mean 'vd_rrt_star'?"));
 }
 
 TEST(PipelineConfig, UnknownMapSourceTypeListsTheKnownOnes) {
