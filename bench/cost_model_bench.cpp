@@ -4,6 +4,7 @@
 // Run: build/bin/tp_bench --benchmark_filter='Cost|Edge'
 #include <benchmark/benchmark.h>
 
+#include "tp/config/vehicle_file.hpp"
 #include "tp/cost/edge_evaluator.hpp"
 #include "tp/io/synthetic_terrain.hpp"
 #include "tp/plugins/plugin_registry.hpp"
@@ -11,20 +12,7 @@
 namespace {
 
 tp::Vehicle jackal() {
-  tp::Vehicle v;
-  v.name = "jackal";
-  v.mass_kg = 17.0;
-  v.wheels = 4;
-  v.wheel_radius_m = 0.098;
-  v.tyre_width_m = 0.04;
-  v.wheelbase_m = 0.262;
-  v.track_m = 0.376;
-  v.footprint_length_m = 0.508;
-  v.footprint_width_m = 0.43;
-  v.pitch_limit_rad = 0.52;
-  v.roll_limit_rad = 0.44;
-  v.sinkage_limit = 0.8;
-  return v;
+  return tp::loadVehicleFile(std::string(TP_SOURCE_DIR) + "/configs/vehicles/jackal.yaml");
 }
 
 struct Scene {
@@ -40,7 +28,8 @@ struct Scene {
       if (!with_attitude && std::string(type) == "attitude") continue;
       auto t = registry.create<tp::CostTerm>(type);
       tp::PluginContext c;
-      c.params = tp::ParamValues::defaultsOf(registry.find(tp::PluginKind::cost_term, type)->params);
+      c.params =
+          tp::ParamValues::defaultsOf(registry.find(tp::PluginKind::cost_term, type)->params);
       c.vehicle = jackal();
       c.config_dir = std::string(TP_SOURCE_DIR) + "/configs";
       t->configure(c);
@@ -77,8 +66,12 @@ void BM_EdgeEvaluate1m(benchmark::State& state) {
   std::vector<tp::Primitive> edges;
   for (int i = 0; i < 512; ++i) {
     const double kappa = (i % 3 == 0) ? 0.0 : ((i % 2) ? 1.0 : -1.0) / (0.5 + 0.003 * i);
-    edges.push_back({{10.0 + 0.17 * i, 20.0 + 0.11 * (i % 400), 0.37 * i}, "X",
-                     {{kappa > 0 ? 'L' : kappa < 0 ? 'R' : 'S', kappa, 1.0}}});
+    edges.push_back({{10.0 + 0.17 * i, 20.0 + 0.11 * (i % 400), 0.37 * i},
+                     "X",
+                     {{kappa > 0   ? 'L'
+                       : kappa < 0 ? 'R'
+                                   : 'S',
+                       kappa, 1.0}}});
   }
   std::size_t i = 0, admissible = 0;
   for (auto _ : state) {

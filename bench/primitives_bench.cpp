@@ -4,9 +4,9 @@
 // within 6 m of each other; the same pairs for ours and OMPL's.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -136,15 +136,13 @@ BENCHMARK(BM_SamplePrimitive5mAt5cm);
 
 void BM_LatticeGeneration(benchmark::State& state) {
   const int bins = int(state.range(0));
-  for (auto _ : state)
-    benchmark::DoNotOptimize(tp::generateLattice({0.5, bins, 2}, 3.06, true));
+  for (auto _ : state) benchmark::DoNotOptimize(tp::generateLattice({0.5, bins, 2}, 3.06, true));
 }
 BENCHMARK(BM_LatticeGeneration)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
 // The radius that makes other generators run for hours: 50 m on a 5 cm grid, 32 headings.
 void BM_LatticeGenerationLargeRadius(benchmark::State& state) {
-  for (auto _ : state)
-    benchmark::DoNotOptimize(tp::generateLattice({0.05, 32, 4}, 50.0, true));
+  for (auto _ : state) benchmark::DoNotOptimize(tp::generateLattice({0.05, 32, 4}, 50.0, true));
 }
 BENCHMARK(BM_LatticeGenerationLargeRadius)->Unit(benchmark::kMillisecond);
 

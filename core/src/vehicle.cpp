@@ -75,7 +75,8 @@ Vehicle Vehicle::fromParams(const ParamValues& p) {
   v.sinkage_limit = p.number("sinkage_limit");
   if (v.drive == DriveType::ackermann && v.max_steering_angle_rad == 0.0 &&
       v.min_turning_radius_m == 0.0)
-    throw InputError("vehicle '" + v.name + "': an Ackermann vehicle needs max_steering_angle_rad " +
+    throw InputError("vehicle '" + v.name +
+                     "': an Ackermann vehicle needs max_steering_angle_rad " +
                      "or min_turning_radius_m");
   resolveTurningRadius(v, p);
   return v;

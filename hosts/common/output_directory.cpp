@@ -8,16 +8,21 @@ namespace tp::hosts {
 
 namespace fs = std::filesystem;
 
-OutputDirectory::OutputDirectory(fs::path target) : target_(fs::absolute(target).lexically_normal()) {
+OutputDirectory::OutputDirectory(fs::path target)
+    : target_(fs::absolute(target).lexically_normal()) {
   if (target_.filename().empty()) target_ = target_.parent_path();
   const fs::path parent = target_.parent_path();
   std::error_code ec;
   fs::create_directories(parent, ec);
-  if (ec) throw InputError(parent.string() + ": cannot create the output's parent directory: " + ec.message());
-  staging_ = parent / ("." + target_.filename().string() + ".staging-" + std::to_string(::getpid()));
+  if (ec)
+    throw InputError(parent.string() +
+                     ": cannot create the output's parent directory: " + ec.message());
+  staging_ =
+      parent / ("." + target_.filename().string() + ".staging-" + std::to_string(::getpid()));
   fs::remove_all(staging_, ec);
   fs::create_directory(staging_, ec);
-  if (ec) throw InputError(staging_.string() + ": cannot create the staging directory: " + ec.message());
+  if (ec)
+    throw InputError(staging_.string() + ": cannot create the staging directory: " + ec.message());
 }
 
 OutputDirectory::~OutputDirectory() {
@@ -28,12 +33,13 @@ OutputDirectory::~OutputDirectory() {
 
 void OutputDirectory::commit() {
   std::error_code ec;
-  const fs::path old = target_.parent_path() / ("." + target_.filename().string() + ".old-" +
-                                                 std::to_string(::getpid()));
+  const fs::path old = target_.parent_path() /
+                       ("." + target_.filename().string() + ".old-" + std::to_string(::getpid()));
   const bool had_previous = fs::exists(target_, ec);
   if (had_previous) {
     fs::rename(target_, old, ec);
-    if (ec) throw InputError(target_.string() + ": cannot replace the previous output: " + ec.message());
+    if (ec)
+      throw InputError(target_.string() + ": cannot replace the previous output: " + ec.message());
   }
   fs::rename(staging_, target_, ec);
   if (ec) {

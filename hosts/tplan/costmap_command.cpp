@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "tp/pipeline/pipeline_assembly.hpp"
 #include "fusion_figure.hpp"
 #include "layer_preview.hpp"
 #include "layer_stats.hpp"
@@ -15,6 +14,7 @@
 #include "synthetic_soil.hpp"
 #include "tp/config/pipeline_config.hpp"
 #include "tp/io/geotiff_io.hpp"
+#include "tp/pipeline/pipeline_assembly.hpp"
 
 namespace tp::cli {
 
@@ -44,7 +44,7 @@ double msSince(Clock::time_point t0) {
 }
 
 AssembledPipeline assemble(const Options& o, const PipelineConfig& config,
-                          const PluginRegistry& registry, json& timing) {
+                           const PluginRegistry& registry, json& timing) {
   const auto t0 = Clock::now();
   double soil_ms = 0;
   MapEdit edit;

@@ -28,7 +28,8 @@ Action addPluginsCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("plugins", "List the plugins found in the plugin directories");
   auto json = std::make_shared<bool>(false);
   auto dirs = std::make_shared<std::vector<std::string>>();
-  cmd->add_flag("--json", *json, "Print a JSON list of {type, kind, version, interface_version, params}");
+  cmd->add_flag("--json", *json,
+                "Print a JSON list of {type, kind, version, interface_version, params}");
   cmd->add_option("--plugin-dir", *dirs, "Also search this directory (after the defaults)");
   return [json, dirs] {
     PluginRegistry registry;

@@ -11,14 +11,15 @@
 namespace tp::cli {
 
 Action addPrimitivesCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "primitives", "Write the lattice primitives of a config's primitive set (JSON)");
+  auto* cmd = app.add_subcommand("primitives",
+                                 "Write the lattice primitives of a config's primitive set (JSON)");
   struct Options {
     std::string config, out;
     LatticeFileFormat format = LatticeFileFormat::native;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("CONFIG", o->config, "Pipeline config (YAML) with a primitives: section")->required();
+  cmd->add_option("CONFIG", o->config, "Pipeline config (YAML) with a primitives: section")
+      ->required();
   cmd->add_option("--out", o->out, "Output file (written atomically)")->required();
   const std::map<std::string, LatticeFileFormat> formats{{"native", LatticeFileFormat::native},
                                                          {"smac", LatticeFileFormat::smac}};

@@ -30,13 +30,17 @@ json summarize(const PipelineConfig& config, const AssembledPipeline& p, double 
   for (const auto& name : p.map->layerNames())
     if (p.map->hasFloatLayer(name)) layers[name] = hosts::layerStats(p.map->floatLayer(name));
   json terms = json::array();
-  for (const auto& t : p.cost_model.terms()) terms.push_back({{"name", t.name}, {"weight", t.weight}});
+  for (const auto& t : p.cost_model.terms())
+    terms.push_back({{"name", t.name}, {"weight", t.weight}});
   return {{"outcome", "success"},
           {"config", config.file.string()},
           {"seed", config.seed},
           {"vehicle", config.vehicle.name},
-          {"map", {{"source", config.map.type}, {"cells", {g.nx(), g.ny()}},
-                   {"resolution_m", g.resolution()}, {"origin", {g.origin().x(), g.origin().y()}}}},
+          {"map",
+           {{"source", config.map.type},
+            {"cells", {g.nx(), g.ny()}},
+            {"resolution_m", g.resolution()},
+            {"origin", {g.origin().x(), g.origin().y()}}}},
           {"layers", layers},
           {"cost_terms", terms},
           {"timing_ms", {{"map_build", build_ms}, {"cost_update", cost_ms}}}};
@@ -74,7 +78,8 @@ Action addRunCommand(CLI::App& app) {
     const auto t1 = Clock::now();
     p.cost_model.updateAll(*p.map);  // timed on its own: the full rebuild of every cost layer
     for (const auto& t : p.cost_model.terms())
-      for (const auto& w : t.term->warnings()) std::cerr << "warning: " << t.name << ": " << w << "\n";
+      for (const auto& w : t.term->warnings())
+        std::cerr << "warning: " << t.name << ": " << w << "\n";
     const json summary = summarize(config, p, build_ms, msSince(t1));
     if (!o->out.empty()) writeOutputs(o->out, p, summary);
     std::cout << summary.dump(2) << "\n";

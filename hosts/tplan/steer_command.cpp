@@ -36,7 +36,8 @@ Pose2 parsePose(const std::string& text, const char* option) {
 json segmentsJson(const Primitive& p) {
   json segs = json::array();
   for (const auto& s : p.segments) {
-    json j{{"type", std::string(1, s.type)}, {"length_m", s.length}, {"curvature_per_m", s.curvature}};
+    json j{
+        {"type", std::string(1, s.type)}, {"length_m", s.length}, {"curvature_per_m", s.curvature}};
     if (p.speed_mps > 0) j["duration_s"] = std::abs(s.length) / p.speed_mps;
     segs.push_back(j);
   }
@@ -46,8 +47,12 @@ json segmentsJson(const Primitive& p) {
 json posesJson(const Primitive& p) {
   json poses = json::array();
   for (const auto& s : samplePrimitive(p, kPoseStep)) {
-    json j{{"x", s.pose.x}, {"y", s.pose.y}, {"yaw", s.pose.yaw}, {"s", s.s},
-           {"curvature_per_m", s.curvature}, {"reverse", s.reverse}};
+    json j{{"x", s.pose.x},
+           {"y", s.pose.y},
+           {"yaw", s.pose.yaw},
+           {"s", s.s},
+           {"curvature_per_m", s.curvature},
+           {"reverse", s.reverse}};
     if (p.speed_mps > 0) j["t_s"] = s.s / p.speed_mps;
     poses.push_back(j);
   }
@@ -76,7 +81,8 @@ void printText(const std::string& type, const PrimitiveSet& set, const Primitive
   std::cout << std::setprecision(6) << type << " (R_min " << set.turningRadius() << " m"
             << (set.allowsReverse() ? ", with reverse" : ", forward only") << "): " << p.word
             << ", " << p.length() << " m";
-  if (p.speed_mps > 0) std::cout << ", " << p.length() / p.speed_mps << " s at " << p.speed_mps << " m/s";
+  if (p.speed_mps > 0)
+    std::cout << ", " << p.length() / p.speed_mps << " s at " << p.speed_mps << " m/s";
   std::cout << "\n";
   for (const auto& s : p.segments)
     std::cout << "  " << s.type << "  " << std::showpos << s.length << std::noshowpos << " m"
@@ -88,13 +94,15 @@ void printText(const std::string& type, const PrimitiveSet& set, const Primitive
 
 Action addSteerCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "steer", "Print the exact shortest primitive between two states for a config's primitive set");
+      "steer",
+      "Print the exact shortest primitive between two states for a config's primitive set");
   struct Options {
     std::string config, from, to;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("CONFIG", o->config, "Pipeline config (YAML) with a primitives: section")->required();
+  cmd->add_option("CONFIG", o->config, "Pipeline config (YAML) with a primitives: section")
+      ->required();
   cmd->add_option("--from", o->from, "Start state X,Y,YAW (m, m, rad)")->required();
   cmd->add_option("--to", o->to, "Goal state X,Y,YAW (m, m, rad)")->required();
   cmd->add_flag("--json", o->json, "Print JSON: word, segments, poses every <= 0.05 m");

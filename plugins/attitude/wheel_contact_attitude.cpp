@@ -32,7 +32,8 @@ Attitude settledAttitudeTangents(const FloatLayer& h, const GridGeometry& g, con
     return TerrainMap::sampleBilinear(h, g, {p.x + dx, p.y + dy});
   };
   const double fl = contact(half_wheelbase, half_track), fr = contact(half_wheelbase, -half_track);
-  const double rl = contact(-half_wheelbase, half_track), rr = contact(-half_wheelbase, -half_track);
+  const double rl = contact(-half_wheelbase, half_track),
+               rr = contact(-half_wheelbase, -half_track);
   // Least-squares plane z = s_u u + s_v v + z0 through the symmetric rectangle of contacts:
   // the normal equations decouple, giving these slopes along and across the heading.
   const double s_u = ((fl + fr) - (rl + rr)) / (4.0 * half_wheelbase);

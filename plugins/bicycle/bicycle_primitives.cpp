@@ -67,8 +67,10 @@ void BicyclePrimitives::configure(const PluginContext& context) {
   reverse_ = context.params.boolean("reverse");
   speed_ = speedOf(context);
   const double r_min = model_->minTurningRadius();
-  if (reverse_) both_ways_.emplace(r_min);
-  else forward_.emplace(r_min);
+  if (reverse_)
+    both_ways_.emplace(r_min);
+  else
+    forward_.emplace(r_min);
   lattice_.emplace(latticeFromParams(context, r_min, reverse_));
 }
 

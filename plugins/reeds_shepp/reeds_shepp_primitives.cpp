@@ -40,5 +40,6 @@ const StateLattice& ReedsSheppPrimitives::lattice() const {
 
 }  // namespace tp::plugins
 
-TP_PLUGIN(tp::PrimitiveSet, tp::plugins::ReedsSheppPrimitives, "reeds_shepp", "1.0.0",
-          "shortest paths forward and in reverse with a minimum turning radius (Reeds & Shepp 1990)")
+TP_PLUGIN(
+    tp::PrimitiveSet, tp::plugins::ReedsSheppPrimitives, "reeds_shepp", "1.0.0",
+    "shortest paths forward and in reverse with a minimum turning radius (Reeds & Shepp 1990)")

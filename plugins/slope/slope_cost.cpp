@@ -39,7 +39,8 @@ void SlopeCost::configure(const PluginContext& context) {
 
 CostTermLayers SlopeCost::layers() const {
   // fuse weight alpha_fuse = 1.5 (SPEC §3): c_total = 1.5 c_slope + c_soil
-  return {{layers::kElevation}, {layers::kCSlope, kLethalLayer}, kLethalLayer, layers::kCSlope, 1.5};
+  return {
+      {layers::kElevation}, {layers::kCSlope, kLethalLayer}, kLethalLayer, layers::kCSlope, 1.5};
 }
 
 void SlopeCost::updateCell(const FloatLayer& h, int ix, int iy, double step, FloatLayer& cost,

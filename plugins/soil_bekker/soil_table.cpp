@@ -46,8 +46,10 @@ std::map<std::string, SoilEntry> loadSoilTable(const std::filesystem::path& file
   std::map<std::string, SoilEntry> table;
   if (root.node) {
     const auto top = mappingEntries(root, "soil table", diags);
-    const auto settings = validateSection(top, fileSchema(), root.mark(), "soil table", diags, {"soils"});
-    const double scale = settings.has("force_unit") && settings.string("force_unit") == "kN" ? 1e3 : 1.0;
+    const auto settings =
+        validateSection(top, fileSchema(), root.mark(), "soil table", diags, {"soils"});
+    const double scale =
+        settings.has("force_unit") && settings.string("force_unit") == "kN" ? 1e3 : 1.0;
     const YamlEntry* soils = nullptr;
     for (const auto& e : top)
       if (e.key == "soils") soils = &e;

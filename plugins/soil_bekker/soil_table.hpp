@@ -21,6 +21,7 @@ struct SoilEntry {
 //     dry_sand: {k_c: 0.99, k_phi: 1528.43, n: 1.1, source: "Wong 2008, Table 2.3"}
 // Every problem of the file is reported at once with FILE:LINE:COLUMN. `tyre_width` is used to
 // check k_c + b k_phi > 0.
-std::map<std::string, SoilEntry> loadSoilTable(const std::filesystem::path& file, double tyre_width);
+std::map<std::string, SoilEntry> loadSoilTable(const std::filesystem::path& file,
+                                               double tyre_width);
 
 }  // namespace tp::soil

@@ -13,8 +13,8 @@ namespace tp::rrt {
 struct TreeNode {
   Pose2 pose;
   std::size_t parent = kNoParent;
-  double cost = 0.0;     // J from the root
-  Primitive edge;        // from the parent
+  double cost = 0.0;  // J from the root
+  Primitive edge;     // from the parent
   double edge_cost = 0.0;
   std::vector<std::size_t> children;
 
@@ -45,11 +45,14 @@ class RrtTree {
     return dim == 0 ? nodes_[i].pose.x : nodes_[i].pose.y;
   }
   template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
 
  private:
-  using Index = nanoflann::KDTreeSingleIndexDynamicAdaptor<
-      nanoflann::L2_Simple_Adaptor<double, RrtTree>, RrtTree, 2>;
+  using Index =
+      nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, RrtTree>,
+                                                 RrtTree, 2>;
   std::vector<TreeNode> nodes_;
   std::unique_ptr<Index> index_;
 };

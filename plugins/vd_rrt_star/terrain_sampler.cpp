@@ -6,8 +6,11 @@
 namespace tp::rrt {
 
 TerrainSampler::TerrainSampler(const FloatLayer& c, const FloatLayer& lethal)
-    : nx_(c.nx()), ny_(c.ny()), bnx_((c.nx() + kBlock - 1) / kBlock),
-      bny_((c.ny() + kBlock - 1) / kBlock), blocks_(std::size_t(bnx_) * bny_) {
+    : nx_(c.nx()),
+      ny_(c.ny()),
+      bnx_((c.nx() + kBlock - 1) / kBlock),
+      bny_((c.ny() + kBlock - 1) / kBlock),
+      blocks_(std::size_t(bnx_) * bny_) {
   for (int by = 0; by < bny_; ++by)
     for (int bx = 0; bx < bnx_; ++bx) buildBlock(c, lethal, bx, by);
   buildTop();

@@ -37,7 +37,8 @@ void VdRrtStar::configure(const PlannerContext& c) {
   gamma_ = c.params.number("gamma_m");
   if (gamma_ == 0.0) gamma_ = 2.0 * std::sqrt(1.5) * std::sqrt(size.x() * size.y() / M_PI);
   rng_.seed(c.seed);
-  sampler_ = rrt::TerrainSampler(c.map->floatLayer(layers::kCTotal), c.map->floatLayer(kLethalLayer));
+  sampler_ =
+      rrt::TerrainSampler(c.map->floatLayer(layers::kCTotal), c.map->floatLayer(kLethalLayer));
 }
 
 double VdRrtStar::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
@@ -57,7 +58,8 @@ Pose2 VdRrtStar::sample(Search&, const Pose2& goal) {
   if (uniform() < goal_bias_) return goal;
   const CellIndex c = sampler_.draw(uniform(), uniform(), uniform(), uniform());
   const GridGeometry& g = context_.map->geometry();
-  const Eigen::Vector2d p = g.origin() + Eigen::Vector2d(c.ix + uniform(), c.iy + uniform()) * g.resolution();
+  const Eigen::Vector2d p =
+      g.origin() + Eigen::Vector2d(c.ix + uniform(), c.iy + uniform()) * g.resolution();
   return {p.x(), p.y(), -M_PI + 2.0 * M_PI * uniform()};
 }
 
@@ -68,9 +70,11 @@ std::optional<PlanStatus> VdRrtStar::checkEndpoints(const PlanRequest& r) const 
   if (!g.containsWorld(r.goal.position()))
     return PlanStatus{PlanOutcome::goal_off_map, "the goal is off the map"};
   const auto s = context_.evaluator->checkPose(r.start);
-  if (!s.admissible) return PlanStatus{PlanOutcome::start_lethal, "the start is not drivable: " + s.reason};
+  if (!s.admissible)
+    return PlanStatus{PlanOutcome::start_lethal, "the start is not drivable: " + s.reason};
   const auto e = context_.evaluator->checkPose(r.goal);
-  if (!e.admissible) return PlanStatus{PlanOutcome::goal_lethal, "the goal is not drivable: " + e.reason};
+  if (!e.admissible)
+    return PlanStatus{PlanOutcome::goal_lethal, "the goal is not drivable: " + e.reason};
   return std::nullopt;
 }
 
@@ -90,7 +94,8 @@ std::optional<std::pair<Primitive, double>> connect(const PlannerContext& c, con
 
 Path extractPath(const rrt::RrtTree& tree, std::size_t goal) {
   std::vector<std::size_t> chain;
-  for (std::size_t i = goal; tree[i].parent != TreeNode::kNoParent; i = tree[i].parent) chain.push_back(i);
+  for (std::size_t i = goal; tree[i].parent != TreeNode::kNoParent; i = tree[i].parent)
+    chain.push_back(i);
   Path path;
   double s = 0.0;
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
@@ -160,7 +165,8 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
       s.tree.reparent(s.goal_node, parent, std::move(best_edge->first), best_edge->second);
       added = s.goal_node;
     } else {
-      added = s.tree.add({q, parent, best_cost, std::move(best_edge->first), best_edge->second, {}});
+      added =
+          s.tree.add({q, parent, best_cost, std::move(best_edge->first), best_edge->second, {}});
       if (to_goal) s.goal_node = added;
     }
     // Rewire the neighbourhood through the new node (never through the goal).
@@ -168,7 +174,8 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
       for (std::size_t c : cand) {
         if (c == parent || c == added) continue;
         if (s.tree[added].cost + euclid(s.tree[added].pose, s.tree[c].pose) >= s.tree[c].cost ||
-            s.tree[added].cost + context_.primitives->distance(s.tree[added].pose, s.tree[c].pose) >=
+            s.tree[added].cost +
+                    context_.primitives->distance(s.tree[added].pose, s.tree[c].pose) >=
                 s.tree[c].cost)
           continue;
         auto e = connect(context_, s.tree[added].pose, s.tree[c].pose);
@@ -177,7 +184,8 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
       }
     if (s.goal_node != TreeNode::kNoParent && s.tree[s.goal_node].cost < s.best - 1e-12) {
       s.best = s.tree[s.goal_node].cost;
-      if (std::isnan(first_s)) first_s = budget.elapsedSeconds(), result.stats["first_solution_cost"] = s.best;
+      if (std::isnan(first_s))
+        first_s = budget.elapsedSeconds(), result.stats["first_solution_cost"] = s.best;
       if (request.on_improvement) request.on_improvement(budget.elapsedSeconds(), s.best);
       if (request.stop_at_first_solution) {
         ++it;
@@ -189,10 +197,13 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
   result.stats["nodes"] = double(s.tree.size());
   if (s.goal_node == TreeNode::kNoParent) {
     const bool out_of_time = budget.timeUp();
-    result.status = budget.cancelled() ? PlanStatus{PlanOutcome::cancelled, "cancelled"}
-                    : out_of_time
-                        ? PlanStatus{PlanOutcome::timed_out, "no path found within " + std::to_string(budget.seconds()) + " s"}
-                        : PlanStatus{PlanOutcome::no_path, "no path found in " + std::to_string(it) + " iterations"};
+    result.status =
+        budget.cancelled() ? PlanStatus{PlanOutcome::cancelled, "cancelled"}
+        : out_of_time
+            ? PlanStatus{PlanOutcome::timed_out,
+                         "no path found within " + std::to_string(budget.seconds()) + " s"}
+            : PlanStatus{PlanOutcome::no_path,
+                         "no path found in " + std::to_string(it) + " iterations"};
     return result;
   }
   result.status = PlanStatus::success();

@@ -19,7 +19,8 @@ TEST(TplanCli, PluginsJsonListsEveryPluginWithItsSchema) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto list = nlohmann::json::parse(r.out);
   ASSERT_TRUE(list.is_array());
-  const auto slope = std::find_if(list.begin(), list.end(), [](auto& p) { return p["type"] == "slope"; });
+  const auto slope =
+      std::find_if(list.begin(), list.end(), [](auto& p) { return p["type"] == "slope"; });
   ASSERT_NE(slope, list.end());
   EXPECT_EQ((*slope)["kind"], "cost_term");
   EXPECT_EQ((*slope)["interface_version"], 1);
@@ -59,8 +60,8 @@ TEST(TplanCli, ValidateReportsThreeMistakesWithLineAndColumnAndExits2) {
 TEST(TplanCli, RunWritesACompleteOutputDirectory) {
   test::TempDir dir;
   const auto out = dir / "run";
-  const auto r = test::runCommand(tplan("run " + test::sourceDir() +
-                                        "/configs/default.yaml --seed 4 --out " + out.string()));
+  const auto r = test::runCommand(
+      tplan("run " + test::sourceDir() + "/configs/default.yaml --seed 4 --out " + out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   EXPECT_EQ(summary["outcome"], "success");
@@ -74,7 +75,8 @@ TEST(TplanCli, RunWritesACompleteOutputDirectory) {
 TEST(TplanCli, BadInputLeavesNoOutputBehind) {
   test::TempDir dir;
   const auto bad = dir.write("bad.yaml", "vehicle: [\n");
-  const auto r = test::runCommand(tplan("run " + bad.string() + " --out " + (dir / "run").string()));
+  const auto r =
+      test::runCommand(tplan("run " + bad.string() + " --out " + (dir / "run").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:2:1: YAML syntax error"));
   EXPECT_FALSE(fs::exists(dir / "run"));

@@ -88,7 +88,8 @@ bool PrimitiveStateSpace::hasSymmetricInterpolate() const { return primitives_->
 bool PrimitiveStateSpace::isMetricSpace() const { return primitives_->allowsReverse(); }
 
 void PrimitiveStateSpace::sanityChecks() const {
-  int flags = ~(STATESPACE_INTERPOLATION | STATESPACE_TRIANGLE_INEQUALITY | STATESPACE_DISTANCE_BOUND);
+  int flags =
+      ~(STATESPACE_INTERPOLATION | STATESPACE_TRIANGLE_INEQUALITY | STATESPACE_DISTANCE_BOUND);
   if (!hasSymmetricDistance()) flags &= ~STATESPACE_DISTANCE_SYMMETRIC;
   StateSpace::sanityChecks(std::numeric_limits<double>::epsilon(),
                            std::numeric_limits<float>::epsilon(), flags);

@@ -25,9 +25,8 @@ const ParamSchema& topLevelSchema() {
 }
 
 // Sections that hold mappings or lists and are checked by their own code below.
-const std::set<std::string> kSections{"vehicle",    "map",            "cost_model",
-                                      "cost_terms", "primitives",     "global_planner",
-                                      "local_repairer"};
+const std::set<std::string> kSections{
+    "vehicle", "map", "cost_model", "cost_terms", "primitives", "global_planner", "local_repairer"};
 
 struct Loader {
   PluginRegistry& registry;
@@ -44,7 +43,8 @@ struct Loader {
   void readPluginDirs(const ParamValues& values, const fs::path& base);
   void readVehicle(const std::vector<YamlEntry>& top, const SourceMark& root_mark);
   void readMap(const std::vector<YamlEntry>& top, const SourceMark& root_mark);
-  std::optional<PluginSlot> readSlot(const YamlNode& node, PluginKind kind, const std::string& what);
+  std::optional<PluginSlot> readSlot(const YamlNode& node, PluginKind kind,
+                                     const std::string& what);
   void readCostTerms(const YamlEntry& entry);
   std::optional<Pose2> pose(const ParamValues& v, const std::string& name);
 };
@@ -76,13 +76,15 @@ void Loader::readPluginDirs(const ParamValues& values, const fs::path& base) {
 void Loader::readVehicle(const std::vector<YamlEntry>& top, const SourceMark& root_mark) {
   const YamlEntry* e = section(top, "vehicle");
   if (!e) {
-    diags.error(root_mark, "missing required section 'vehicle' (e.g. vehicle: {include: "
-                           "vehicles/jackal.yaml})");
+    diags.error(root_mark,
+                "missing required section 'vehicle' (e.g. vehicle: {include: "
+                "vehicles/jackal.yaml})");
     return;
   }
   const auto entries = mappingEntries(e->value, "vehicle", diags);
   const std::size_t before = diags.size();
-  config.vehicle_params = validateSection(entries, Vehicle::schema(), e->value.mark(), "vehicle", diags);
+  config.vehicle_params =
+      validateSection(entries, Vehicle::schema(), e->value.mark(), "vehicle", diags);
   if (diags.size() != before) return;
   try {
     config.vehicle = Vehicle::fromParams(config.vehicle_params);
@@ -94,18 +96,19 @@ void Loader::readVehicle(const std::vector<YamlEntry>& top, const SourceMark& ro
 void Loader::readMap(const std::vector<YamlEntry>& top, const SourceMark& root_mark) {
   const YamlEntry* e = section(top, "map");
   if (!e) {
-    diags.error(root_mark, "missing required section 'map' (types: " +
-                               [] {
-                                 std::string s;
-                                 for (const auto& n : mapSourceTypeNames()) s += (s.empty() ? "" : ", ") + n;
-                                 return s;
-                               }() + ")");
+    diags.error(
+        root_mark, "missing required section 'map' (types: " + [] {
+          std::string s;
+          for (const auto& n : mapSourceTypeNames()) s += (s.empty() ? "" : ", ") + n;
+          return s;
+        }() + ")");
     return;
   }
   const auto entries = mappingEntries(e->value, "map", diags);
   config.map.where = e->value.mark();
   config.map.base_dir = e->value.dir();
-  auto type_it = std::find_if(entries.begin(), entries.end(), [](auto& x) { return x.key == "type"; });
+  auto type_it =
+      std::find_if(entries.begin(), entries.end(), [](auto& x) { return x.key == "type"; });
   if (type_it == entries.end()) {
     diags.error(e->value.mark(), "map: missing required key 'type'");
     return;
@@ -115,7 +118,8 @@ void Loader::readMap(const std::vector<YamlEntry>& top, const SourceMark& root_m
   if (!t) {
     std::string known;
     for (const auto& n : mapSourceTypeNames()) known += (known.empty() ? "" : ", ") + n;
-    std::string msg = "map: unknown map source type '" + config.map.type + "' (known: " + known + ")";
+    std::string msg =
+        "map: unknown map source type '" + config.map.type + "' (known: " + known + ")";
     const std::string near = closestMatch(config.map.type, mapSourceTypeNames());
     if (!near.empty()) msg += "; did you mean '" + near + "'?";
     diags.error(type_it->value.mark(), msg);
@@ -138,12 +142,15 @@ std::optional<PluginSlot> Loader::readSlot(const YamlNode& node, PluginKind kind
   }
   if (!node.node.IsMap()) return std::nullopt;
   if (!type) {
-    diags.error(node.mark(), what + ": missing required key 'type' (known " + toString(kind) +
-                                 " types: " + [&] {
-                                   std::string s;
-                                   for (const auto& t : registry.typesOf(kind)) s += (s.empty() ? "" : ", ") + t;
-                                   return s.empty() ? std::string("none") : s;
-                                 }() + ")");
+    diags.error(
+        node.mark(), what + ": missing required key 'type' (known " + toString(kind) + " types: " +
+                         [&] {
+                           std::string s;
+                           for (const auto& t : registry.typesOf(kind))
+                             s += (s.empty() ? "" : ", ") + t;
+                           return s.empty() ? std::string("none") : s;
+                         }() +
+                         ")");
     return std::nullopt;
   }
   slot.type = type->value.node.Scalar();
@@ -165,7 +172,8 @@ std::optional<PluginSlot> Loader::readSlot(const YamlNode& node, PluginKind kind
       if (e.key == "weight")
         if (auto v = convertParam(e.value, weight, what, diags)) slot.weight = std::get<double>(*v);
       if (e.key == "fuse_weight")
-        if (auto v = convertParam(e.value, fuse, what, diags)) slot.fuse_weight = std::get<double>(*v);
+        if (auto v = convertParam(e.value, fuse, what, diags))
+          slot.fuse_weight = std::get<double>(*v);
     }
   }
   slot.params = validateSection(entries, d->params, node.mark(), what + " (" + slot.type + ")",
@@ -193,7 +201,8 @@ void Loader::readCostTerms(const YamlEntry& entry) {
 
 void Loader::readTopLevel(const YamlNode& root, const std::vector<YamlEntry>& top) {
   std::set<std::string> reserved = kSections;
-  const ParamValues values = validateSection(top, topLevelSchema(), root.mark(), "config", diags, reserved);
+  const ParamValues values =
+      validateSection(top, topLevelSchema(), root.mark(), "config", diags, reserved);
   config.seed = std::uint64_t(values.integer("seed"));
   // Plugin directories first: the plugin sections below are validated against what they hold.
   readPluginDirs(values, root.dir());

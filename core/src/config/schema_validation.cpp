@@ -52,7 +52,8 @@ bool checkRange(double v, const ParamSpec& spec, const std::string& section,
     const std::string range = spec.allowedRange();
     diags.error(where, section + "." + spec.name + ": " + formatParamValue(v) +
                            (spec.unit.empty() || spec.unit == "1" ? "" : " " + spec.unit) +
-                           " is out of range" + (range.empty() ? " (must be finite)" : "; allowed " + range));
+                           " is out of range" +
+                           (range.empty() ? " (must be finite)" : "; allowed " + range));
   }
   return !bad;
 }
@@ -88,8 +89,8 @@ std::optional<ParamValue> convertString(const YamlNode& value, const ParamSpec& 
   }
   if (!spec.choices.empty() &&
       std::find(spec.choices.begin(), spec.choices.end(), *v) == spec.choices.end()) {
-    std::string msg = section + "." + spec.name + ": '" + *v + "' is not allowed; " +
-                      spec.allowedRange();
+    std::string msg =
+        section + "." + spec.name + ": '" + *v + "' is not allowed; " + spec.allowedRange();
     const std::string near = closestMatch(*v, spec.choices);
     if (!near.empty()) msg += "; did you mean '" + near + "'?";
     diags.error(value.mark(), msg);
@@ -150,11 +151,16 @@ std::optional<ParamValue> convertParam(const YamlNode& value, const ParamSpec& s
       if (!v) diags.error(value.mark(), expected(spec, section, value.node, "true or false"));
       return v ? std::optional<ParamValue>(*v) : std::nullopt;
     }
-    case ParamType::integer: return convertInteger(value, spec, section, diags);
-    case ParamType::number: return convertNumber(value, spec, section, diags);
-    case ParamType::string: return convertString(value, spec, section, diags);
-    case ParamType::number_list: return convertList<double>(value, spec, section, diags);
-    case ParamType::string_list: return convertList<std::string>(value, spec, section, diags);
+    case ParamType::integer:
+      return convertInteger(value, spec, section, diags);
+    case ParamType::number:
+      return convertNumber(value, spec, section, diags);
+    case ParamType::string:
+      return convertString(value, spec, section, diags);
+    case ParamType::number_list:
+      return convertList<double>(value, spec, section, diags);
+    case ParamType::string_list:
+      return convertList<std::string>(value, spec, section, diags);
   }
   return std::nullopt;
 }
@@ -177,14 +183,15 @@ ParamValues validateSection(const std::vector<YamlEntry>& entries, const ParamSc
       continue;
     }
     seen.insert(e.key);
-    if (auto v = convertParam(e.value, *spec, section, diags)) values.set(e.key, *v, e.value.mark());
+    if (auto v = convertParam(e.value, *spec, section, diags))
+      values.set(e.key, *v, e.value.mark());
   }
   for (const auto& spec : schema.specs())
     if (spec.required() && !seen.count(spec.name))
-      diags.error(section_mark, section + ": missing required key '" + spec.name + "' (" +
-                                    toString(spec.type) +
-                                    (spec.unit.empty() || spec.unit == "1" ? "" : ", " + spec.unit) +
-                                    ": " + spec.doc + ")");
+      diags.error(section_mark,
+                  section + ": missing required key '" + spec.name + "' (" + toString(spec.type) +
+                      (spec.unit.empty() || spec.unit == "1" ? "" : ", " + spec.unit) + ": " +
+                      spec.doc + ")");
   return values;
 }
 

@@ -32,7 +32,8 @@ std::vector<std::size_t> dependencyOrder(const std::vector<CostTermInstance>& te
   for (std::size_t i = 0; i < terms.size(); ++i)
     for (const auto& r : layers[i].reads) {
       auto it = writer.find(r);
-      if (it != writer.end() && it->second != i) deps[i].insert(it->second);
+      if (it != writer.end() && it->second != i)
+        deps[i].insert(it->second);
       else if (it == writer.end() && !map.hasLayer(r))
         throw InputError("cost term '" + terms[i].name + "' reads layer '" + r +
                          "', which neither the map nor another cost term provides (map layers: " +

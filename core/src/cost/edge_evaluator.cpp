@@ -39,8 +39,8 @@ void EdgeEvaluator::onMapChanged(const std::map<std::string, CellRegion>& change
   for (const CostTermInstance* t : model_->poseTerms())
     pose_terms_.push_back({t->term.get(), t->name, t->weight});
   lethal_ = map_->hasFloatLayer(kLethalLayer) ? &map_->floatLayer(kLethalLayer) : nullptr;
-  occupancy_ = map_->hasFloatLayer(layers::kOccupancy) ? &map_->floatLayer(layers::kOccupancy)
-                                                       : nullptr;
+  occupancy_ =
+      map_->hasFloatLayer(layers::kOccupancy) ? &map_->floatLayer(layers::kOccupancy) : nullptr;
   auto it = changed.find(kLethalLayer);
   if (occupancy_ && it != changed.end()) body_.updateObstacles(*occupancy_, it->second);
 }
@@ -96,7 +96,8 @@ bool EdgeEvaluator::footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluat
       continue;
     }
     const CellIndex o = footprint_.bin(b)[k];
-    return reject("lethal", "lethal terrain under the footprint", {centre.ix + o.ix, centre.iy + o.iy});
+    return reject("lethal", "lethal terrain under the footprint",
+                  {centre.ix + o.ix, centre.iy + o.iy});
   }
   if (near_obstacle && body_.collides(p))
     return reject("collision", "the body collides with an obstacle", centre);
@@ -128,7 +129,8 @@ void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment&
       return;
     }
     const CellIndex c = g.cellAtUnchecked(mid.position());
-    const double ya = start.yaw + seg.curvature * sign * a, yb = start.yaw + seg.curvature * sign * b;
+    const double ya = start.yaw + seg.curvature * sign * a,
+                 yb = start.yaw + seg.curvature * sign * b;
     const long b0 = std::lround(std::min(ya, yb) / bin), b1 = std::lround(std::max(ya, yb) / bin);
     for (long k = b0; k <= b1 && out.admissible; ++k) {
       if (c == last_cell && k == last_bin) continue;

@@ -15,7 +15,8 @@ void forLinesBetween(double a, double b, double origin, double res, F&& f) {
     if (origin + k * res > lo) f(origin + k * res);
 }
 
-void straightCrossings(const Pose2& p, double length, const GridGeometry& g, std::vector<double>& out) {
+void straightCrossings(const Pose2& p, double length, const GridGeometry& g,
+                       std::vector<double>& out) {
   const double c = std::cos(p.yaw), s = std::sin(p.yaw);
   const double ex = p.x + length * c, ey = p.y + length * s;
   forLinesBetween(p.x, ex, g.origin().x(), g.resolution(),

@@ -8,7 +8,11 @@
 namespace tp {
 
 GridGeometry::GridGeometry(Eigen::Vector2d origin, double resolution, int nx, int ny)
-    : origin_(origin), resolution_(resolution), inv_resolution_(1.0 / resolution), nx_(nx), ny_(ny) {
+    : origin_(origin),
+      resolution_(resolution),
+      inv_resolution_(1.0 / resolution),
+      nx_(nx),
+      ny_(ny) {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw InputError("grid resolution must be a positive number of metres, got " +
                      std::to_string(resolution));

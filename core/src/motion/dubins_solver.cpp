@@ -48,10 +48,8 @@ NormalForm normalForm(const Pose2& from, const Pose2& to, double radius) {
   const double ux = dist > 0 ? dx / dist : 1.0, uy = dist > 0 ? dy / dist : 0.0;
   const double s1 = std::sin(from.yaw), c1 = std::cos(from.yaw);
   const double s2 = std::sin(to.yaw), c2 = std::cos(to.yaw);
-  return {dist / radius,          c1 * ux + s1 * uy,
-          s1 * ux - c1 * uy,      c2 * ux + s2 * uy,
-          s2 * ux - c2 * uy,      mod2Pi(to.yaw - from.yaw),
-          mod2Pi(from.yaw - to.yaw)};
+  return {dist / radius,     c1 * ux + s1 * uy,         s1 * ux - c1 * uy,        c2 * ux + s2 * uy,
+          s2 * ux - c2 * uy, mod2Pi(to.yaw - from.yaw), mod2Pi(from.yaw - to.yaw)};
 }
 
 // Total arc angle of a path that turns left at both ends and drives its straight (length p)
@@ -145,21 +143,22 @@ DubinsPath sameSidePath(DubinsWord word, Vec ea, Vec w, double total) {
   return {word, {t, p, std::max(turn - t, 0.0)}};
 }
 
-// atan2 within 2e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1] plus octant symmetry), for
-// bounds only: a fifth of the cost of std::atan2. The octant is folded back with arithmetic,
-// not branches: the signs are random, and mispredictions would cost more than the polynomial.
+// atan2 within 1.5e-3 rad, for bounds only: atan(m) ~ pi/4 m - m (m - 1)(0.2447 + 0.0663 m)
+// on [0, 1] (Rajan et al. 2006) plus octant symmetry. Short dependency chains and no branches
+// (the signs are random, and a mispredicted branch costs more than the arithmetic), so it
+// takes a fraction of std::atan2's latency.
 double roughAtan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double hi = std::max(ax, ay), lo = std::min(ax, ay);
-  const double m = hi > 0 ? lo / hi : 0.0, m2 = m * m;
-  double r = ((((0.0208351 * m2 - 0.0851330) * m2 + 0.1801410) * m2 - 0.3302995) * m2 + 0.9998660) * m;
+  const double m = hi > 0 ? lo / hi : 0.0;
+  double r = 0.25 * kPi * m - m * (m - 1.0) * (0.2447 + 0.0663 * m);
   r += double(ay > ax) * (0.5 * kPi - 2.0 * r);
   r += double(x < 0) * (kPi - 2.0 * r);
   return std::copysign(r, y);
 }
 
 // A lower bound on an arc angle known to within kRough, safe across the 0 / 2 pi seam.
-constexpr double kRough = 1e-4;
+constexpr double kRough = 3e-3;
 double arcLowerBound(double rough) {
   return rough < kRough || rough > kTwoPi - kRough ? 0.0 : rough - kRough;
 }
@@ -196,10 +195,14 @@ struct Candidate {
 
 DubinsPath solveExactly(const NormalForm& n, const Candidate& c) {
   switch (c.word) {
-    case DubinsWord::RSL: return pathRSL(n, c.middle);
-    case DubinsWord::LSR: return pathLSR(n, c.middle);
-    case DubinsWord::RLR: return pathRLR(n, c.middle);
-    default: return pathLRL(n, c.middle);
+    case DubinsWord::RSL:
+      return pathRSL(n, c.middle);
+    case DubinsWord::LSR:
+      return pathLSR(n, c.middle);
+    case DubinsWord::RLR:
+      return pathRLR(n, c.middle);
+    default:
+      return pathLRL(n, c.middle);
   }
 }
 
@@ -247,12 +250,18 @@ DubinsPath build(const NormalForm& n, const Choice& c) {
 
 const char* toString(DubinsWord word) {
   switch (word) {
-    case DubinsWord::LSL: return "LSL";
-    case DubinsWord::RSR: return "RSR";
-    case DubinsWord::RSL: return "RSL";
-    case DubinsWord::LSR: return "LSR";
-    case DubinsWord::RLR: return "RLR";
-    case DubinsWord::LRL: return "LRL";
+    case DubinsWord::LSL:
+      return "LSL";
+    case DubinsWord::RSR:
+      return "RSR";
+    case DubinsWord::RSL:
+      return "RSL";
+    case DubinsWord::LSR:
+      return "LSR";
+    case DubinsWord::RLR:
+      return "RLR";
+    case DubinsWord::LRL:
+      return "LRL";
   }
   return "?";
 }
@@ -275,13 +284,10 @@ namespace {
 // the side or 1e-10 m behind would otherwise cost a full loop.
 constexpr double kSameState = 1e-9;
 
-double gap(const Pose2& a, const Pose2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return std::sqrt(dx * dx + dy * dy);
-}
-
 bool sameState(const Pose2& a, const Pose2& b) {
-  return gap(a, b) < kSameState && std::abs(wrapAngle(b.yaw - a.yaw)) < kSameState;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return dx * dx + dy * dy < kSameState * kSameState &&
+         std::abs(wrapAngle(b.yaw - a.yaw)) < kSameState;
 }
 
 }  // namespace
@@ -319,7 +325,9 @@ Primitive DubinsSolver::toPrimitive(const Pose2& from, const DubinsPath& path) c
   p.word = toString(path.word);
   const auto types = segmentTypes(path.word);
   for (int i = 0; i < 3; ++i) {
-    const double curvature = types[i] == 'L' ? 1.0 / radius_ : types[i] == 'R' ? -1.0 / radius_ : 0.0;
+    const double curvature = types[i] == 'L'   ? 1.0 / radius_
+                             : types[i] == 'R' ? -1.0 / radius_
+                                               : 0.0;
     p.segments.push_back({types[i], curvature, path.lengths[i] * radius_});
   }
   return p;

@@ -65,7 +65,8 @@ HeadingSet HeadingSet::fromAngles(const std::vector<double>& angles) {
     throw InputError("a lattice needs at least 4 headings, got " + std::to_string(angles.size()));
   std::vector<double> mapped;
   for (double a : angles) {
-    if (!std::isfinite(a)) throw InputError("heading angle " + std::to_string(a) + " is not finite");
+    if (!std::isfinite(a))
+      throw InputError("heading angle " + std::to_string(a) + " is not finite");
     mapped.push_back(motion::mod2Pi(a, kSameAngle));
   }
   for (std::size_t i = 1; i < mapped.size(); ++i)

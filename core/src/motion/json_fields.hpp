@@ -47,7 +47,8 @@ inline double number(const json& object, const char* key, const std::string& sou
 inline long long integer(const json& object, const char* key, const std::string& source,
                          const std::string& path) {
   const json& v = member(object, key, source, path);
-  if (!v.is_number_integer()) fail(source, child(path, key), "expected an integer, got " + shown(v));
+  if (!v.is_number_integer())
+    fail(source, child(path, key), "expected an integer, got " + shown(v));
   return v.get<long long>();
 }
 

@@ -18,8 +18,10 @@ using nlohmann::json;
 std::string lineColumn(const std::string& text, std::size_t byte) {
   int line = 1, column = 1;
   for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, column = 1;
-    else ++column;
+    if (text[i] == '\n')
+      ++line, column = 1;
+    else
+      ++column;
   }
   return std::to_string(line) + ":" + std::to_string(column);
 }
@@ -49,7 +51,8 @@ LatticeFile parseLatticeFile(const std::string& text, const std::string& source)
 
 LatticeFile readLatticeFile(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read the lattice file (missing or unreadable)");
+  if (!in)
+    throw InputError(file.string() + ": cannot read the lattice file (missing or unreadable)");
   std::ostringstream text;
   text << in.rdbuf();
   return parseLatticeFile(text.str(), file.string());
@@ -69,8 +72,9 @@ StateLattice latticeFromFile(const LatticeFile& file, double min_turning_radius_
 
 std::string formatLatticeFile(const StateLattice& lattice, const std::string& generator,
                               LatticeFileFormat format) {
-  const nlohmann::ordered_json j = format == LatticeFileFormat::smac ? lattice_formats::toSmac(lattice)
-                                                   : lattice_formats::toNative(lattice, generator);
+  const nlohmann::ordered_json j = format == LatticeFileFormat::smac
+                                       ? lattice_formats::toSmac(lattice)
+                                       : lattice_formats::toNative(lattice, generator);
   return j.dump(1, '\t') + "\n";
 }
 

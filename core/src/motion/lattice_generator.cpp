@@ -61,13 +61,12 @@ std::optional<Candidate> scanWindow(double start_yaw, double end_yaw, double res
 // window must reach it for no point outside to be shorter.
 double reachNeeded(const SingleTurn& turn, double b0, double abs_turn) {
   const double t = std::tan(0.5 * abs_turn);
-  const double near = turn.radius * t - b0;          // the shorter tangent, beyond b0
+  const double near = turn.radius * t - b0;            // the shorter tangent, beyond b0
   const double far = near + turn.before + turn.after;  // the longer one
   return far + near * (abs_turn / t - 1.0);
 }
 
-LatticePrimitive bestTurn(const HeadingSet& headings, int from, int to, double res,
-                          double r_min) {
+LatticePrimitive bestTurn(const HeadingSet& headings, int from, int to, double res, double r_min) {
   const double start_yaw = headings.angle(from), end_yaw = headings.angle(to);
   const double abs_turn = std::abs(motion::wrapPi(end_yaw - start_yaw));
   const double b0 = r_min * std::tan(0.5 * abs_turn);
@@ -174,8 +173,8 @@ StateLattice generateLattice(const LatticeSpec& spec, double min_turning_radius_
   auto forward = generateForwardPrimitives(headings, spec.resolution_m, min_turning_radius_m,
                                            spec.max_turn_bins);
   auto all = withReverseTwins(headings, std::move(forward), allows_reverse);
-  return StateLattice(spec.resolution_m, std::move(headings), min_turning_radius_m,
-                      allows_reverse, std::move(all));
+  return StateLattice(spec.resolution_m, std::move(headings), min_turning_radius_m, allows_reverse,
+                      std::move(all));
 }
 
 }  // namespace tp

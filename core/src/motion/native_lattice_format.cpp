@@ -22,12 +22,16 @@ PrimitiveSegment readSegment(const json& j, const std::string& source, const std
   const double length = number(j, "length", source, path);
   if (!(length > 0.0))
     fail(source, path + ".length",
-         std::to_string(length) + " m is not allowed; lattice files hold forward primitives "
-         "(length > 0 m), reverse ones are derived when a set that reverses loads them");
-  const bool consistent = type == "S" ? curvature == 0.0 : type == "L" ? curvature > 0.0 : curvature < 0.0;
+         std::to_string(length) +
+             " m is not allowed; lattice files hold forward primitives "
+             "(length > 0 m), reverse ones are derived when a set that reverses loads them");
+  const bool consistent = type == "S"   ? curvature == 0.0
+                          : type == "L" ? curvature > 0.0
+                                        : curvature < 0.0;
   if (!consistent)
-    fail(source, path, "a " + type + " segment cannot have curvature " + std::to_string(curvature) +
-                           " 1/m (L > 0, S = 0, R < 0)");
+    fail(source, path,
+         "a " + type + " segment cannot have curvature " + std::to_string(curvature) +
+             " 1/m (L > 0, S = 0, R < 0)");
   return {type[0], curvature, length};
 }
 
@@ -36,14 +40,16 @@ int headingIndex(const json& j, const char* key, int count, const std::string& s
   const long long h = integer(j, key, source, path);
   if (h < 0 || h >= count)
     fail(source, child(path, key),
-         std::to_string(h) + " is not a heading index; allowed [0, " + std::to_string(count - 1) + "]");
+         std::to_string(h) + " is not a heading index; allowed [0, " + std::to_string(count - 1) +
+             "]");
   return int(h);
 }
 
 int cellStep(const json& j, const char* key, const std::string& source, const std::string& path) {
   const long long v = integer(j, key, source, path);
   if (std::llabs(v) > 100000)
-    fail(source, child(path, key), std::to_string(v) + " cells is not allowed; allowed [-100000, 100000]");
+    fail(source, child(path, key),
+         std::to_string(v) + " cells is not allowed; allowed [-100000, 100000]");
   return int(v);
 }
 
@@ -60,7 +66,8 @@ LatticePrimitive readPrimitive(const json& j, const std::vector<double>& heading
   const json& segs = array(j, "segments", source, path);
   if (segs.empty()) fail(source, path + ".segments", "a primitive needs at least one segment");
   for (std::size_t i = 0; i < segs.size(); ++i) {
-    p.motion.segments.push_back(readSegment(segs[i], source, path + ".segments[" + std::to_string(i) + "]"));
+    p.motion.segments.push_back(
+        readSegment(segs[i], source, path + ".segments[" + std::to_string(i) + "]"));
     p.motion.word += p.motion.segments.back().type;
   }
   return p;
@@ -108,20 +115,23 @@ LatticeFile fromNative(const json& j, const std::string& source) {
   f.format = LatticeFileFormat::native;
   const long long version = integer(j, "version", source, "");
   if (version != kNativeVersion)
-    fail(source, "version", "version " + std::to_string(version) + " is not supported; this build reads version " +
-                                std::to_string(kNativeVersion));
+    fail(source, "version",
+         "version " + std::to_string(version) + " is not supported; this build reads version " +
+             std::to_string(kNativeVersion));
   f.generator = string(j, "primitive_set", source, "");
   f.resolution_m = positive(j, "resolution_m", source);
   f.turning_radius_m = positive(j, "turning_radius_m", source);
   const json& angles = array(j, "heading_angles_rad", source, "");
   for (std::size_t i = 0; i < angles.size(); ++i) {
     if (!angles[i].is_number())
-      fail(source, "heading_angles_rad[" + std::to_string(i) + "]", "expected a number, got " + shown(angles[i]));
+      fail(source, "heading_angles_rad[" + std::to_string(i) + "]",
+           "expected a number, got " + shown(angles[i]));
     f.heading_angles.push_back(angles[i].get<double>());
   }
   const json& prims = array(j, "primitives", source, "");
   for (std::size_t i = 0; i < prims.size(); ++i)
-    f.primitives.push_back(readPrimitive(prims[i], f.heading_angles, source, "primitives[" + std::to_string(i) + "]"));
+    f.primitives.push_back(
+        readPrimitive(prims[i], f.heading_angles, source, "primitives[" + std::to_string(i) + "]"));
   return f;
 }
 

@@ -43,8 +43,8 @@ void appendSegment(const PrimitiveSegment& seg, Pose2 start, double s0, double m
     const double nx = ux * rc - uy * rs;
     uy = ux * rs + uy * rc;
     ux = nx;
-    out.push_back({{x, y, rewrap(start.yaw + k * dtheta)}, s0 + k * (len / steps), seg.curvature,
-                   reverse});
+    out.push_back(
+        {{x, y, rewrap(start.yaw + k * dtheta)}, s0 + k * (len / steps), seg.curvature, reverse});
   }
   Pose2 end = advanceAlongArc(start, seg.curvature, seg.length);
   end.yaw = wrapAngle(end.yaw);
@@ -90,8 +90,8 @@ Pose2 primitiveEnd(const Primitive& primitive) {
 Pose2 primitivePoseAt(const Primitive& primitive, double s) {
   const double total = primitive.length();
   if (!(s >= 0.0 && s <= total * (1.0 + 1e-12) + 1e-12))
-    throw std::out_of_range("primitivePoseAt: s = " + std::to_string(s) +
-                            " m is outside [0, " + std::to_string(total) + "] m");
+    throw std::out_of_range("primitivePoseAt: s = " + std::to_string(s) + " m is outside [0, " +
+                            std::to_string(total) + "] m");
   Pose2 p = primitive.start;
   for (const auto& seg : primitive.segments) {
     const double len = std::abs(seg.length);

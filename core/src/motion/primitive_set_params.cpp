@@ -32,7 +32,8 @@ StateLattice fromFile(const PluginContext& c, double r_min, bool reverse) {
   if (explicitlySet(c.params, kResolution) && std::abs(res - contents.resolution_m) > 1e-9 * res) {
     std::ostringstream s;
     s << at(c.params, kResolution) << kResolution << " " << res << " m disagrees with the "
-      << contents.resolution_m << " m grid of " << file.string() << "; leave it out or make them equal";
+      << contents.resolution_m << " m grid of " << file.string()
+      << "; leave it out or make them equal";
     throw InputError(s.str());
   }
   const auto bins = c.params.integer(kHeadings);

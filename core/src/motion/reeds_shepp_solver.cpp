@@ -59,7 +59,7 @@ double turnBound(double phi_plus_fixed) { return std::abs(wrapPi(phi_plus_fixed)
 bool LpSpLp(const Frame& f, double bound, Word& w) {  // 8.1
   const double xi = f.x - f.s, eta = f.y - 1.0 + f.c;
   const double u = std::sqrt(xi * xi + eta * eta);
-  if (u + std::abs(f.phi) >= bound) return false;  // t + v = phi (mod 2 pi)
+  if (u + std::abs(f.phi) >= bound) return false;                // t + v = phi (mod 2 pi)
   if (eta < 0 && !(xi > 0 && -eta <= kZero * xi)) return false;  // atan2 would be < -kZero
   const double t = std::atan2(eta, xi);
   if (t < -kZero) return false;
@@ -125,7 +125,7 @@ bool LpRumLumRp(const Frame& f, double bound, Word& w) {  // 8.8
   const double xi = f.x + f.s, eta = f.y - 1.0 - f.c;
   const double rho = (20.0 - xi * xi - eta * eta) / 16.0;
   if (rho < 0.0 || rho > 1.0) return false;
-  const double u = -std::acos(rho);  // in [-pi/2, 0] since rho >= 0
+  const double u = -std::acos(rho);                       // in [-pi/2, 0] since rho >= 0
   if (-2.0 * u + std::abs(f.phi) >= bound) return false;  // t - v = phi
   const double cu = rho, su = -std::sqrt(std::max(0.0, 1.0 - rho * rho));
   double t, v;  // delta = 0

@@ -76,7 +76,8 @@ ReadPrimitive readPrimitive(const json& j, const std::vector<double>& headings, 
     const long long h = integer(j, key, source, path);
     if (h < 0 || h >= n)
       fail(source, child(path, key),
-           std::to_string(h) + " is not a heading index; allowed [0, " + std::to_string(n - 1) + "]");
+           std::to_string(h) + " is not a heading index; allowed [0, " + std::to_string(n - 1) +
+               "]");
     return int(h);
   };
   const int start = index("start_angle_index"), end = index("end_angle_index");
@@ -94,26 +95,28 @@ ReadPrimitive readPrimitive(const json& j, const std::vector<double>& headings, 
   const double x = last[0].get<double>(), y = last[1].get<double>();
   const int dx = int(std::lround(x / res)), dy = int(std::lround(y / res));
   if (std::hypot(x - dx * res, y - dy * res) > kPoseSlack)
-    fail(source, path, "trajectory " + std::to_string(id) + " ends at (" + near(x) + ", " + near(y) +
-                           ") m, not on the " + near(res) + " m grid");
+    fail(source, path,
+         "trajectory " + std::to_string(id) + " ends at (" + near(x) + ", " + near(y) +
+             ") m, not on the " + near(res) + " m grid");
   const auto turn = singleTurn(headings[start], headings[end], dx * res, dy * res);
   if (!turn) {
     if (start == end) return {std::nullopt, "sideways motion"};
-    fail(source, path, "trajectory " + std::to_string(id) +
-                           " has no single-arc shape from heading " + std::to_string(start) +
-                           " to heading " + std::to_string(end) + " ending at (" + near(x) + ", " +
-                           near(y) + ") m");
+    fail(source, path,
+         "trajectory " + std::to_string(id) + " has no single-arc shape from heading " +
+             std::to_string(start) + " to heading " + std::to_string(end) + " ending at (" +
+             near(x) + ", " + near(y) + ") m");
   }
   const bool arc_matches = std::abs(turn->radius - radius) <= kLengthSlack &&
                            std::abs(turn->arc - arc) <= kLengthSlack &&
                            std::abs(turn->before + turn->after - straight) <= kLengthSlack &&
                            (turn->radius == 0.0 || turn->left == left);
   if (!arc_matches)
-    fail(source, path, "trajectory " + std::to_string(id) + " records radius " + near(radius) +
-                           " m, arc " + near(arc) + " m, straight " + near(straight) +
-                           " m, but the arc tangent to its start and end headings has radius " +
-                           near(turn->radius) + " m, arc " + near(turn->arc) + " m, straight " +
-                           near(turn->before + turn->after) + " m");
+    fail(source, path,
+         "trajectory " + std::to_string(id) + " records radius " + near(radius) + " m, arc " +
+             near(arc) + " m, straight " + near(straight) +
+             " m, but the arc tangent to its start and end headings has radius " +
+             near(turn->radius) + " m, arc " + near(turn->arc) + " m, straight " +
+             near(turn->before + turn->after) + " m");
   LatticePrimitive p;
   p.id = int(id);
   p.start_heading = start;
@@ -134,8 +137,8 @@ ordered_json toSmac(const StateLattice& lattice) {
     if (p.reverse()) continue;
     const SmacShape s = shapeOf(p.motion);
     if (s.arcs > 1)
-      throw InputError("lattice primitive " + std::to_string(p.id) + " has " + std::to_string(s.arcs) +
-                       " arcs; Smac's format holds one arc and straights");
+      throw InputError("lattice primitive " + std::to_string(p.id) + " has " +
+                       std::to_string(s.arcs) + " arcs; Smac's format holds one arc and straights");
     primitives.push_back({{"trajectory_id", primitives.size()},
                           {"start_angle_index", p.start_heading},
                           {"end_angle_index", p.end_heading},
@@ -149,11 +152,11 @@ ordered_json toSmac(const StateLattice& lattice) {
   // Smac's planner reverses "ackermann" primitives itself; "diff" would promise in-place
   // rotations that a curvature-bounded lattice does not have.
   const ordered_json metadata = {{"motion_model", "ackermann"},
-                         {"turning_radius", lattice.minTurningRadius()},
-                         {"grid_resolution", lattice.resolution()},
-                         {"num_of_headings", lattice.headings().size()},
-                         {"heading_angles", lattice.headings().angles()},
-                         {"number_of_trajectories", primitives.size()}};
+                                 {"turning_radius", lattice.minTurningRadius()},
+                                 {"grid_resolution", lattice.resolution()},
+                                 {"num_of_headings", lattice.headings().size()},
+                                 {"heading_angles", lattice.headings().angles()},
+                                 {"number_of_trajectories", primitives.size()}};
   return {{"version", 1.0}, {"lattice_metadata", metadata}, {"primitives", primitives}};
 }
 
@@ -167,32 +170,40 @@ LatticeFile fromSmac(const json& j, const std::string& source) {
   f.turning_radius_m = number(meta, "turning_radius", source, mpath);
   f.resolution_m = number(meta, "grid_resolution", source, mpath);
   if (!(f.resolution_m > 0.0) || !std::isfinite(f.resolution_m))
-    fail(source, mpath + ".grid_resolution", near(f.resolution_m) + " m is not allowed; it must be > 0 m");
+    fail(source, mpath + ".grid_resolution",
+         near(f.resolution_m) + " m is not allowed; it must be > 0 m");
   const long long count = integer(meta, "num_of_headings", source, mpath);
   const json& angles = array(meta, "heading_angles", source, mpath);
   if (count < 0 || std::size_t(count) != angles.size())
-    fail(source, mpath, "num_of_headings is " + std::to_string(count) + " but heading_angles lists " +
-                            std::to_string(angles.size()));
+    fail(source, mpath,
+         "num_of_headings is " + std::to_string(count) + " but heading_angles lists " +
+             std::to_string(angles.size()));
   for (std::size_t i = 0; i < angles.size(); ++i) {
     if (!angles[i].is_number())
-      fail(source, mpath + ".heading_angles[" + std::to_string(i) + "]", "expected a number, got " + shown(angles[i]));
+      fail(source, mpath + ".heading_angles[" + std::to_string(i) + "]",
+           "expected a number, got " + shown(angles[i]));
     f.heading_angles.push_back(angles[i].get<double>());
   }
   const json& prims = array(j, "primitives", source, "");
   const long long declared = integer(meta, "number_of_trajectories", source, mpath);
   if (declared < 0 || std::size_t(declared) != prims.size())
-    fail(source, mpath, "number_of_trajectories is " + std::to_string(declared) + " but the file has " +
-                            std::to_string(prims.size()) + " primitives");
+    fail(source, mpath,
+         "number_of_trajectories is " + std::to_string(declared) + " but the file has " +
+             std::to_string(prims.size()) + " primitives");
   std::size_t rotations = 0, slides = 0;
   for (std::size_t i = 0; i < prims.size(); ++i) {
     ReadPrimitive r = readPrimitive(prims[i], f.heading_angles, f.resolution_m, source, at(i));
-    if (r.primitive) f.primitives.push_back(std::move(*r.primitive));
-    else if (r.skip == "in-place rotation") ++rotations;
-    else ++slides;
+    if (r.primitive)
+      f.primitives.push_back(std::move(*r.primitive));
+    else if (r.skip == "in-place rotation")
+      ++rotations;
+    else
+      ++slides;
   }
   if (rotations)
-    f.notes.push_back(source + ": skipped " + std::to_string(rotations) +
-                      " in-place rotations (length 0): a lattice bounded by a turning radius cannot drive them");
+    f.notes.push_back(
+        source + ": skipped " + std::to_string(rotations) +
+        " in-place rotations (length 0): a lattice bounded by a turning radius cannot drive them");
   if (slides)
     f.notes.push_back(source + ": skipped " + std::to_string(slides) +
                       " sideways motions (omni): they do not move along the heading");

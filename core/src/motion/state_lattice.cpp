@@ -17,8 +17,8 @@ constexpr double kCurvatureSlack = 1e-9;
 
 std::string describe(const LatticePrimitive& p) {
   std::ostringstream s;
-  s << "lattice primitive " << p.id << " (heading " << p.start_heading << " -> "
-    << p.end_heading << ", cell step (" << p.dx << ", " << p.dy << "))";
+  s << "lattice primitive " << p.id << " (heading " << p.start_heading << " -> " << p.end_heading
+    << ", cell step (" << p.dx << ", " << p.dy << "))";
   return s.str();
 }
 
@@ -71,8 +71,9 @@ void StateLattice::check(const LatticePrimitive& p) const {
   const double ex = p.dx * resolution_, ey = p.dy * resolution_;
   const double miss = std::hypot(end.x - ex, end.y - ey);
   const double yaw_miss = std::abs(wrapAngle(end.yaw - headings_.angle(p.end_heading)));
-  const double start_miss = std::hypot(p.motion.start.x, p.motion.start.y) +
-                            std::abs(wrapAngle(p.motion.start.yaw - headings_.angle(p.start_heading)));
+  const double start_miss =
+      std::hypot(p.motion.start.x, p.motion.start.y) +
+      std::abs(wrapAngle(p.motion.start.yaw - headings_.angle(p.start_heading)));
   if (miss > kEndTolerance || yaw_miss > kEndTolerance || start_miss > kEndTolerance) {
     std::ostringstream s;
     s << describe(p) << ": runs from (" << p.motion.start.x << ", " << p.motion.start.y << ", "

@@ -29,12 +29,18 @@ std::string joinList(const std::vector<T>& items, const char* sep) {
 
 const char* toString(ParamType t) {
   switch (t) {
-    case ParamType::boolean: return "bool";
-    case ParamType::integer: return "int";
-    case ParamType::number: return "number";
-    case ParamType::string: return "string";
-    case ParamType::number_list: return "number_list";
-    case ParamType::string_list: return "string_list";
+    case ParamType::boolean:
+      return "bool";
+    case ParamType::integer:
+      return "int";
+    case ParamType::number:
+      return "number";
+    case ParamType::string:
+      return "string";
+    case ParamType::number_list:
+      return "number_list";
+    case ParamType::string_list:
+      return "string_list";
   }
   return "?";
 }
@@ -45,7 +51,9 @@ std::string formatParamValue(const ParamValue& v) {
     std::string operator()(std::int64_t i) const { return std::to_string(i); }
     std::string operator()(double d) const { return formatNumber(d); }
     std::string operator()(const std::string& s) const { return s; }
-    std::string operator()(const std::vector<double>& l) const { return "[" + joinList(l, ", ") + "]"; }
+    std::string operator()(const std::vector<double>& l) const {
+      return "[" + joinList(l, ", ") + "]";
+    }
     std::string operator()(const std::vector<std::string>& l) const {
       return "[" + joinList(l, ", ") + "]";
     }
@@ -67,7 +75,8 @@ std::string ParamSpec::allowedRange() const {
 
 ParamSpec numberParam(std::string name, std::optional<double> def, std::string unit,
                       std::optional<double> min, std::optional<double> max, std::string doc) {
-  ParamSpec s{std::move(name), ParamType::number, {}, std::move(unit), min, max, {}, {}, std::move(doc)};
+  ParamSpec s{std::move(name), ParamType::number, {}, std::move(unit), min, max, {}, {},
+              std::move(doc)};
   if (def) s.default_value = *def;
   return s;
 }
@@ -87,7 +96,8 @@ ParamSpec boolParam(std::string name, std::optional<bool> def, std::string doc) 
 
 ParamSpec stringParam(std::string name, std::optional<std::string> def, std::string doc,
                       std::vector<std::string> choices) {
-  ParamSpec s{std::move(name), ParamType::string, {}, "", {}, {}, std::move(choices), {}, std::move(doc)};
+  ParamSpec s{std::move(name), ParamType::string, {}, "", {}, {}, std::move(choices), {},
+              std::move(doc)};
   if (def) s.default_value = *def;
   return s;
 }

@@ -38,7 +38,9 @@ double ParamValues::number(const std::string& name) const {
 std::int64_t ParamValues::integer(const std::string& name) const {
   return typed<std::int64_t>(get(name), name, "int");
 }
-bool ParamValues::boolean(const std::string& name) const { return typed<bool>(get(name), name, "bool"); }
+bool ParamValues::boolean(const std::string& name) const {
+  return typed<bool>(get(name), name, "bool");
+}
 const std::string& ParamValues::string(const std::string& name) const {
   return typed<std::string>(get(name), name, "string");
 }

@@ -29,7 +29,10 @@ template <class T, class Context>
 std::shared_ptr<T> makePlugin(const PluginRegistry& registry, const PluginSlot& slot,
                               const Context& context) {
   auto object = guarded(slot, "construction", [&] { return registry.create<T>(slot.type); });
-  guarded(slot, "configure", [&] { object->configure(context); return 0; });
+  guarded(slot, "configure", [&] {
+    object->configure(context);
+    return 0;
+  });
   return object;
 }
 

@@ -4,10 +4,14 @@ namespace tp {
 
 const char* toString(PluginKind k) {
   switch (k) {
-    case PluginKind::cost_term: return "cost_term";
-    case PluginKind::primitive_set: return "primitive_set";
-    case PluginKind::global_planner: return "global_planner";
-    case PluginKind::local_repairer: return "local_repairer";
+    case PluginKind::cost_term:
+      return "cost_term";
+    case PluginKind::primitive_set:
+      return "primitive_set";
+    case PluginKind::global_planner:
+      return "global_planner";
+    case PluginKind::local_repairer:
+      return "local_repairer";
   }
   return "?";
 }

@@ -1,8 +1,8 @@
 #include "tp/plugins/plugin_registry.hpp"
 
+#include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
-#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -83,9 +83,9 @@ void PluginRegistry::Impl::load(const fs::path& file) {
     return;
   }
   try {
-    auto lib = std::make_shared<Library>(boost::dll::fs::path(file.string()),
-                                         boost::dll::load_mode::rtld_now |
-                                             boost::dll::load_mode::rtld_local);
+    auto lib = std::make_shared<Library>(
+        boost::dll::fs::path(file.string()),
+        boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
     const PluginDescriptor& d = describe(*lib);
     admit(file, std::move(lib), d);
   } catch (const std::exception& e) {
@@ -112,7 +112,7 @@ void PluginRegistry::Impl::admit(const fs::path& file, std::shared_ptr<Library> 
 }
 
 const PluginRegistry::Impl::Entry* PluginRegistry::Impl::find(PluginKind kind,
-                                                               const std::string& type) const {
+                                                              const std::string& type) const {
   for (const auto& e : entries)
     if (e.descriptor->kind() == kind && e.descriptor->type == type) return &e;
   return nullptr;
@@ -124,8 +124,8 @@ PluginRegistry::~PluginRegistry() = default;
 std::vector<fs::path> PluginRegistry::defaultDirectories() {
   std::vector<fs::path> dirs;
   const fs::path exe = boost::dll::program_location().string();
-  dirs.push_back((exe.parent_path().parent_path() / "lib" / "terrainplanner" / "plugins")
-                     .lexically_normal());
+  dirs.push_back(
+      (exe.parent_path().parent_path() / "lib" / "terrainplanner" / "plugins").lexically_normal());
   if (const char* env = std::getenv("TP_PLUGIN_PATH")) {
     std::stringstream ss(env);
     for (std::string item; std::getline(ss, item, ':');)
@@ -179,7 +179,8 @@ fs::path PluginRegistry::fileOf(const PluginDescriptor& d) const {
   return {};
 }
 
-std::string unknownPluginMessage(const PluginRegistry& r, PluginKind kind, const std::string& type) {
+std::string unknownPluginMessage(const PluginRegistry& r, PluginKind kind,
+                                 const std::string& type) {
   const auto known = r.typesOf(kind);
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;

@@ -12,10 +12,10 @@ using ::testing::HasSubstr;
 TEST(PipelineAssembly, AConfigureThatThrowsNamesTheConfigSection) {
   test::TempDir dir;
   dir.write("vehicles/test.yaml", test::kTestVehicle);
-  const auto file = dir.write(
-      "config.yaml", "plugin_dirs: [" + test::fixturePluginDir("throwing_configure") +
-                         "]\nvehicle: {include: vehicles/test.yaml}\n" + test::kSmallMap +
-                         "cost_terms:\n  - type: fixture_throwing_configure\n");
+  const auto file =
+      dir.write("config.yaml", "plugin_dirs: [" + test::fixturePluginDir("throwing_configure") +
+                                   "]\nvehicle: {include: vehicles/test.yaml}\n" + test::kSmallMap +
+                                   "cost_terms:\n  - type: fixture_throwing_configure\n");
   PluginRegistry registry;
   registry.addDirectory(test::pluginDir());
   const PipelineConfig config = loadPipelineConfig(file, registry);

@@ -6,9 +6,9 @@
 namespace tp {
 namespace {
 
-using ::testing::HasSubstr;
 using test::configErrors;
 using test::TempDir;
+using ::testing::HasSubstr;
 
 std::string valid() {
   return std::string("vehicle: {include: vehicles/test.yaml}\n") + test::kSmallMap +
@@ -155,10 +155,12 @@ TEST(PipelineConfig, IncludeCycleAndMissingIncludeAreReported) {
   TempDir dir;
   dir.write("vehicles/a.yaml", "include: b.yaml\n");
   dir.write("vehicles/b.yaml", "include: a.yaml\n");
-  EXPECT_THAT(configErrors(dir, "vehicle: {include: vehicles/a.yaml}\n" + std::string(test::kSmallMap)),
-              HasSubstr("include cycle"));
-  EXPECT_THAT(configErrors(dir, "vehicle: {include: vehicles/none.yaml}\n" + std::string(test::kSmallMap)),
-              HasSubstr("vehicles/none.yaml: cannot open the file"));
+  EXPECT_THAT(
+      configErrors(dir, "vehicle: {include: vehicles/a.yaml}\n" + std::string(test::kSmallMap)),
+      HasSubstr("include cycle"));
+  EXPECT_THAT(
+      configErrors(dir, "vehicle: {include: vehicles/none.yaml}\n" + std::string(test::kSmallMap)),
+      HasSubstr("vehicles/none.yaml: cannot open the file"));
 }
 
 TEST(PipelineConfig, DuplicateKeyIsAnError) {

@@ -69,7 +69,8 @@ TEST(FootprintTable, NeverMissesACellTheBodyTouches) {
       for (int dx = -6; dx <= 6; ++dx) {
         const CellIndex c{centre.ix + dx, centre.iy + dy};
         const auto cc = g.cellCenter(c);
-        if (!rectangleOverlapsSquare(p.x, p.y, p.yaw, 0.5, 0.35, cc.x(), cc.y(), 0.5 * res)) continue;
+        if (!rectangleOverlapsSquare(p.x, p.y, p.yaw, 0.5, 0.35, cc.x(), cc.y(), 0.5 * res))
+          continue;
         const bool listed = std::find(cells.begin(), cells.end(), CellIndex{dx, dy}) != cells.end();
         ASSERT_TRUE(listed) << "missed offset " << dx << "," << dy;
       }

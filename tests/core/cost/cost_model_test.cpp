@@ -15,8 +15,8 @@ class CostModelTest : public ::testing::Test {
   void SetUp() override { registry_.addDirectory(test::fixturePluginDir("layers")); }
 
   CostTermInstance term(const std::string& name, std::vector<std::string> reads,
-                        std::vector<std::string> writes, int reach = 0,
-                        std::string cost = "", double fuse_weight = 1.0) {
+                        std::vector<std::string> writes, int reach = 0, std::string cost = "",
+                        double fuse_weight = 1.0) {
     PluginContext c;
     c.instance_name = name;
     c.params.set("reads", reads);
@@ -94,7 +94,7 @@ TEST_F(CostModelTest, AnUpdateTouchesOnlyTheDirtyRegionGrownByTheReach) {
   EXPECT_EQ(changed.at("b"), (CellRegion{7, 7, 14, 14}));
   EXPECT_FLOAT_EQ(m.floatLayer("b")(10, 10), 7.0f);
   EXPECT_TRUE(m.dirty("elevation").empty());  // consumed
-  EXPECT_TRUE(model.update(m).empty());        // nothing left to do
+  EXPECT_TRUE(model.update(m).empty());       // nothing left to do
 }
 
 TEST_F(CostModelTest, AnUpdateAtTheBorderIsClipped) {

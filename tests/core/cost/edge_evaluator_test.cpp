@@ -31,7 +31,10 @@ Primitive randomPrimitive(std::mt19937_64& rng, Pose2 start) {
   const int n = 1 + int(coin(rng) * 3);
   for (int i = 0; i < n; ++i) {
     const double k = coin(rng) < 0.3 ? 0.0 : kappa(rng);
-    p.segments.push_back({k > 0 ? 'L' : k < 0 ? 'R' : 'S', k, len(rng) * (coin(rng) < 0.2 ? -1 : 1)});
+    p.segments.push_back({k > 0   ? 'L'
+                          : k < 0 ? 'R'
+                                  : 'S',
+                          k, len(rng) * (coin(rng) < 0.2 ? -1 : 1)});
   }
   return p;
 }
@@ -112,13 +115,16 @@ TEST_F(EdgeEvaluatorTest, JIsNeverBelowTheLength) {
 
 // An independent reference for a cell-wise constant field: walk the primitive in small steps
 // and bisect each change of cell to 1e-13, then add up the constant pieces.
-double denseReference(const EdgeEvaluator& e, const Primitive& p, const FloatLayer& c, double lambda) {
+double denseReference(const EdgeEvaluator& e, const Primitive& p, const FloatLayer& c,
+                      double lambda) {
   const GridGeometry& g = e.map().geometry();
   double total = 0.0;
   Pose2 start = p.start;
   for (const auto& seg : p.segments) {
     const double len = std::abs(seg.length), sign = seg.length < 0 ? -1 : 1;
-    auto cellAt = [&](double t) { return g.cellAtUnchecked(advanceAlongArc(start, seg.curvature, sign * t).position()); };
+    auto cellAt = [&](double t) {
+      return g.cellAtUnchecked(advanceAlongArc(start, seg.curvature, sign * t).position());
+    };
     double a = 0.0;
     const double step = 1e-3;
     while (a < len) {

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "test_support.hpp"
+#include "tp/config/vehicle_file.hpp"
 #include "tp/cost/cost_model.hpp"
 #include "tp/io/synthetic_terrain.hpp"
 #include "tp/plugins/plugin_registry.hpp"
@@ -22,10 +23,7 @@ class IncrementalUpdate : public ::testing::Test {
       auto t = registry_.create<CostTerm>(type);
       PluginContext c;
       c.params = ParamValues::defaultsOf(registry_.find(PluginKind::cost_term, type)->params);
-      c.vehicle.mass_kg = 17, c.vehicle.wheels = 4, c.vehicle.wheel_radius_m = 0.098;
-      c.vehicle.tyre_width_m = 0.04, c.vehicle.sinkage_limit = 0.8;
-      c.vehicle.wheelbase_m = 0.26, c.vehicle.track_m = 0.38;
-      c.vehicle.pitch_limit_rad = 0.5, c.vehicle.roll_limit_rad = 0.4;
+      c.vehicle = loadVehicleFile(test::sourceDir() + "/configs/vehicles/jackal.yaml");
       c.config_dir = test::sourceDir() + "/configs";
       t->configure(c);
       terms.push_back({type, 1.0, t->layers().fuse_weight, t});
@@ -63,8 +61,8 @@ TEST_F(IncrementalUpdate, EqualsAFullRebuildAndReportsWhatChanged) {
   TerrainMap full = incremental;
   CostModel full_model = model(full);
   full_model.updateAll(full);
-  for (const char* layer : {layers::kCSoil, layers::kCSoilUcb, layers::kCSlope, layers::kCTotal,
-                            kLethalLayer}) {
+  for (const char* layer :
+       {layers::kCSoil, layers::kCSoilUcb, layers::kCSlope, layers::kCTotal, kLethalLayer}) {
     const auto& a = incremental.floatLayer(layer).data();
     const auto& b = full.floatLayer(layer).data();
     ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << layer;

@@ -2,8 +2,8 @@
 // asserts) and against an independent world-frame solver.
 #include <gtest/gtest.h>
 
-#include <iostream>
 #include <ompl/base/spaces/DubinsStateSpace.h>
+#include <iostream>
 
 #include "independent_dubins.hpp"
 #include "motion_test_pairs.hpp"
@@ -75,8 +75,8 @@ void checkAnswer(const DubinsSolver& solver, const test::StatePair& p, Tally& ta
   const double length = prim.length();
   const double brute = test::independentDubinsLength(p.from, p.to, r);
   const bool as_brute = strictness == Strictness::equal
-                           ? test::relativeGap(length, brute, r) <= 1e-9
-                           : length <= brute + kTangencySlack * std::max(r, brute);
+                            ? test::relativeGap(length, brute, r) <= 1e-9
+                            : length <= brute + kTangencySlack * std::max(r, brute);
   const bool ok = miss <= 1e-9 && yaw_miss <= 1e-9 && max_curvature <= 1.0 / r + 1e-9 &&
                   test::relativeGap(length, solver.distance(p.from, p.to), r) <= 1e-12 &&
                   as_brute && std::isfinite(length);
@@ -117,8 +117,8 @@ void compareWithOmpl(const std::vector<test::StatePair>& pairs, double r, Tally&
 }
 
 void report(const char* what, const Tally& t) {
-  std::cout << "[ dubins   ] " << what << ": " << t.pairs << " pairs, OMPL aborted on "
-            << t.aborted << " (checked against the independent solver instead), OMPL inexact on "
+  std::cout << "[ dubins   ] " << what << ": " << t.pairs << " pairs, OMPL aborted on " << t.aborted
+            << " (checked against the independent solver instead), OMPL inexact on "
             << t.ompl_inexact << " (its path misses the goal by more than 1e-9), ours shorter on "
             << t.shorter_than_ompl << ", failures " << t.failures << "\n";
   ::testing::Test::RecordProperty(std::string(what) + "_ompl_aborted", int(t.aborted));

@@ -34,7 +34,8 @@ TEST(KinematicBicycle, ClosedFormMatchesRk4OnRandomControls) {
     const double wheelbase = 0.5 + 2.5 * std::abs(u(rng));
     const double phi_max = 0.2 + 0.5 * std::abs(u(rng));
     const KinematicBicycle bike(wheelbase, phi_max);
-    const double steering = phi_max * u(rng), speed = 3.0 * u(rng), duration = 4.0 * std::abs(u(rng));
+    const double steering = phi_max * u(rng), speed = 3.0 * u(rng),
+                 duration = 4.0 * std::abs(u(rng));
     const Pose2 start{pos(rng), pos(rng), M_PI * u(rng)};
     const Pose2 exact = bike.integrate(start, steering, speed, duration);
     const Pose2 numeric = rk4(start, steering, speed, duration, wheelbase, 20000);

@@ -68,9 +68,9 @@ TEST(LatticeFile, SmacFileHasTheFieldsSmacReads) {
     EXPECT_TRUE(meta.contains(key)) << key;
   EXPECT_EQ(meta["number_of_trajectories"], j["primitives"].size());
   for (const json& p : j["primitives"]) {
-    for (const char* key : {"trajectory_id", "start_angle_index", "end_angle_index", "left_turn",
-                            "trajectory_radius", "trajectory_length", "arc_length",
-                            "straight_length", "poses"})
+    for (const char* key :
+         {"trajectory_id", "start_angle_index", "end_angle_index", "left_turn", "trajectory_radius",
+          "trajectory_length", "arc_length", "straight_length", "poses"})
       EXPECT_TRUE(p.contains(key)) << key;
     EXPECT_NEAR(p["trajectory_length"].get<double>(),
                 p["arc_length"].get<double>() + p["straight_length"].get<double>(), 1e-12);
@@ -87,7 +87,8 @@ std::string smacLikeFile(const StateLattice& lattice) {
   json j = json::parse(formatLatticeFile(lattice, "x", LatticeFileFormat::smac));
   auto round5 = [](double v) { return std::round(v * 1e5) / 1e5; };
   for (json& p : j["primitives"]) {
-    for (const char* key : {"trajectory_radius", "trajectory_length", "arc_length", "straight_length"})
+    for (const char* key :
+         {"trajectory_radius", "trajectory_length", "arc_length", "straight_length"})
       p[key] = round5(p[key].get<double>());
     for (json& pose : p["poses"]) pose = {round5(pose[0]), round5(pose[1]), pose[2]};
   }
@@ -127,7 +128,8 @@ std::string errorOf(const std::string& text, double r_min = 0.5) {
 }
 
 TEST(LatticeFile, BadFilesGetOneClearError) {
-  EXPECT_NE(errorOf("{\n  \"format\": \n}").find("bad.json:3:1: JSON syntax error"), std::string::npos)
+  EXPECT_NE(errorOf("{\n  \"format\": \n}").find("bad.json:3:1: JSON syntax error"),
+            std::string::npos)
       << errorOf("{\n  \"format\": \n}");
   EXPECT_NE(errorOf("{\"a\": 1}").find("not a lattice file"), std::string::npos);
   const StateLattice lattice = generateLattice({0.05, 16, 2}, 0.5, false);
@@ -150,8 +152,9 @@ TEST(LatticeFile, BadFilesGetOneClearError) {
       << errorOf(smac.dump(), 0.8);
   json native = json::parse(formatLatticeFile(lattice, "dubins", LatticeFileFormat::native));
   native["primitives"][0]["segments"][0]["type"] = "Q";
-  EXPECT_NE(errorOf(native.dump()).find("primitives[0].segments[0].type: 'Q' is not a segment type"),
-            std::string::npos)
+  EXPECT_NE(
+      errorOf(native.dump()).find("primitives[0].segments[0].type: 'Q' is not a segment type"),
+      std::string::npos)
       << errorOf(native.dump());
   native = json::parse(formatLatticeFile(lattice, "dubins", LatticeFileFormat::native));
   native["version"] = 9;

@@ -25,8 +25,9 @@ inline std::vector<StatePair> randomPairs(std::size_t n, double r, unsigned seed
   for (std::size_t i = 0; i < n; ++i) {
     const Pose2 a{pos(rng), pos(rng), yaw(rng)};
     const double spread = i % 3 == 0 ? -1.0 : i % 3 == 1 ? 4.0 * r : 0.1 * r;
-    const Pose2 b = spread < 0 ? Pose2{pos(rng), pos(rng), yaw(rng)}
-                               : Pose2{a.x + spread * unit(rng), a.y + spread * unit(rng), yaw(rng)};
+    const Pose2 b = spread < 0
+                        ? Pose2{pos(rng), pos(rng), yaw(rng)}
+                        : Pose2{a.x + spread * unit(rng), a.y + spread * unit(rng), yaw(rng)};
     out.push_back({a, b});
   }
   return out;
@@ -53,12 +54,12 @@ inline std::vector<StatePair> specialPairs(double r, unsigned seed) {
     const Pose2 a{pos(rng), pos(rng), yaw(rng)};
     const double d = std::pow(10.0, -(k % 10)) * r;
     const double c = std::cos(a.yaw), s = std::sin(a.yaw);
-    out.push_back({a, a});                                          // coincident
-    out.push_back({a, {a.x + d * c, a.y + d * s, a.yaw}});          // straight ahead
-    out.push_back({a, {a.x - d * c, a.y - d * s, a.yaw}});          // straight behind
-    out.push_back({a, {a.x - d * s, a.y + d * c, a.yaw}});          // beside, parallel
+    out.push_back({a, a});                                         // coincident
+    out.push_back({a, {a.x + d * c, a.y + d * s, a.yaw}});         // straight ahead
+    out.push_back({a, {a.x - d * c, a.y - d * s, a.yaw}});         // straight behind
+    out.push_back({a, {a.x - d * s, a.y + d * c, a.yaw}});         // beside, parallel
     out.push_back({a, {a.x + d * c, a.y + d * s, a.yaw + M_PI}});  // ahead, facing back
-    out.push_back({a, {a.x + 1e-12, a.y, a.yaw + 1e-12}});          // coincident up to rounding
+    out.push_back({a, {a.x + 1e-12, a.y, a.yaw + 1e-12}});         // coincident up to rounding
   }
   // Nearly straight ahead, the direction and heading off by up to 1e-6 rad: where OMPL 1.5.2
   // snaps an arc of 2 pi - 3e-7 to 0 and then fails its own assertion on the endpoint.
@@ -67,7 +68,8 @@ inline std::vector<StatePair> specialPairs(double r, unsigned seed) {
   for (int k = 0; k < 200; ++k) {
     const Pose2 a{pos(rng), pos(rng), yaw(rng)};
     const double d = far(rng), off = offsets[k % 10], turn = offsets[(k / 10) % 10];
-    out.push_back({a, {a.x + d * std::cos(a.yaw + off), a.y + d * std::sin(a.yaw + off), a.yaw + turn}});
+    out.push_back(
+        {a, {a.x + d * std::cos(a.yaw + off), a.y + d * std::sin(a.yaw + off), a.yaw + turn}});
   }
   out.push_back({{51.7337, 69.9635, -1.00543}, {84.6670, 22.6961, 2.98928}});
   return out;

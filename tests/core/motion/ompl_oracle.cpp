@@ -31,7 +31,8 @@ void writeAll(int fd, const void* data, std::size_t size) {
 
 // The child: answers [from, n), one write per answer below `careful_until`, then in batches.
 [[noreturn]] void child(int fd, std::size_t from, std::size_t n, std::size_t careful_until,
-                        std::size_t batch, const std::function<OracleAnswer(std::size_t)>& compute) {
+                        std::size_t batch,
+                        const std::function<OracleAnswer(std::size_t)>& compute) {
   // The reference's assertion messages would only clutter the test log, and its core dumps
   // cost far more than the answers.
   const int null = ::open("/dev/null", O_WRONLY);

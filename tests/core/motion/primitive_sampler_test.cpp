@@ -27,7 +27,8 @@ TEST(PrimitiveSampler, StepsAreAtMostMaxStepAndSegmentEndsAreSamples) {
     EXPECT_LT(path[i].pose.yaw, M_PI);
   }
   bool at_2 = false, at_3 = false;
-  for (const auto& s : path) at_2 |= std::abs(s.s - 2.0) < 1e-12, at_3 |= std::abs(s.s - 3.0) < 1e-12;
+  for (const auto& s : path)
+    at_2 |= std::abs(s.s - 2.0) < 1e-12, at_3 |= std::abs(s.s - 3.0) < 1e-12;
   EXPECT_TRUE(at_2 && at_3) << "segment boundaries must be samples";
 }
 

@@ -66,22 +66,26 @@ TEST(PrimitiveStateSpace, FlagsAreHonest) {
 TEST(PrimitiveStateSpace, DistanceAndInterpolationFollowThePrimitives) {
   for (bool reverse : {false, true}) {
     std::shared_ptr<const PrimitiveSet> set;
-    if (reverse) set = std::make_shared<ReedsSheppSet>(1.5);
-    else set = std::make_shared<DubinsSet>(1.5);
+    if (reverse)
+      set = std::make_shared<ReedsSheppSet>(1.5);
+    else
+      set = std::make_shared<DubinsSet>(1.5);
     auto space = spaceOf(set);
     ob::ScopedState<> a(space), b(space), m(space), n(space);
     for (const auto& p : test::randomPairs(300, 1.5, 21)) {
       ompl_bridge::PrimitiveStateSpace::setPose(a.get(), p.from);
       ompl_bridge::PrimitiveStateSpace::setPose(b.get(), p.to);
       const double d = space->distance(a.get(), b.get());
-      EXPECT_NEAR(d, set->distance(ompl_bridge::PrimitiveStateSpace::pose(a.get()),
-                                   ompl_bridge::PrimitiveStateSpace::pose(b.get())),
+      EXPECT_NEAR(d,
+                  set->distance(ompl_bridge::PrimitiveStateSpace::pose(a.get()),
+                                ompl_bridge::PrimitiveStateSpace::pose(b.get())),
                   1e-9 * std::max(1.0, d));
       space->interpolate(a.get(), b.get(), 1.0, m.get());
       EXPECT_TRUE(space->equalStates(m.get(), b.get()));
       space->interpolate(a.get(), b.get(), 0.3, m.get());
       // The state 30% along the primitive: its distances to both ends add up.
-      EXPECT_NEAR(space->distance(a.get(), m.get()) + space->distance(m.get(), b.get()), d, 1e-6 * std::max(1.0, d));
+      EXPECT_NEAR(space->distance(a.get(), m.get()) + space->distance(m.get(), b.get()), d,
+                  1e-6 * std::max(1.0, d));
       if (reverse) {
         EXPECT_EQ(space->distance(a.get(), b.get()), space->distance(b.get(), a.get()));
         space->interpolate(b.get(), a.get(), 0.7, n.get());  // 1 - 0.7 is 0.3 up to rounding
@@ -114,7 +118,9 @@ void planIssuePair(std::shared_ptr<const PrimitiveSet> set) {
   EXPECT_GE(ss.getSolutionPath().length(), direct * (1 - 1e-9));
 }
 
-TEST(PrimitiveStateSpace, RrtStarPlansOnDubinsPrimitives) { planIssuePair<og::RRTstar>(std::make_shared<DubinsSet>(1.5)); }
+TEST(PrimitiveStateSpace, RrtStarPlansOnDubinsPrimitives) {
+  planIssuePair<og::RRTstar>(std::make_shared<DubinsSet>(1.5));
+}
 TEST(PrimitiveStateSpace, RrtStarPlansOnReedsSheppPrimitives) {
   planIssuePair<og::RRTstar>(std::make_shared<ReedsSheppSet>(1.5));
 }

@@ -3,8 +3,8 @@
 // against OMPL on a pair moved by 1e-7 m (the distance is continuous).
 #include <gtest/gtest.h>
 
-#include <iostream>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <iostream>
 
 #include "independent_dubins.hpp"
 #include "motion_test_pairs.hpp"
@@ -37,8 +37,10 @@ test::OracleAnswer omplReedsShepp(const ob::ReedsSheppStateSpace& space, const t
   const auto path = space.reedsShepp(a, b);
   space.freeState(a);
   space.freeState(b);
-  const double word = double((path.type_ - &ob::ReedsSheppStateSpace::reedsSheppPathType[0][0]) / 5);
-  return {d, word, path.length_[0], path.length_[1], path.length_[2], path.length_[3], path.length_[4]};
+  const double word =
+      double((path.type_ - &ob::ReedsSheppStateSpace::reedsSheppPathType[0][0]) / 5);
+  return {
+      d, word, path.length_[0], path.length_[1], path.length_[2], path.length_[3], path.length_[4]};
 }
 
 // How far OMPL's own path ends from the goal.

@@ -38,7 +38,8 @@ TEST(PluginRegistry, ALibraryWithoutTheFactoryIsAProblemNotACrash) {
   PluginRegistry r;
   r.addDirectory(test::fixturePluginDir("no_factory"));
   ASSERT_EQ(r.problems().size(), 1u);
-  EXPECT_THAT(r.problems()[0].str(), HasSubstr("tp_fixture_no_factory.so: not a TerrainPlanner plugin"));
+  EXPECT_THAT(r.problems()[0].str(),
+              HasSubstr("tp_fixture_no_factory.so: not a TerrainPlanner plugin"));
   EXPECT_TRUE(r.plugins().empty());
 }
 

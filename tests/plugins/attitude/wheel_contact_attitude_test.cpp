@@ -38,7 +38,8 @@ TEST(WheelContactAttitude, ClosedFormOnTiltedPlanesAtManyHeadings) {
       const double sv = -a * std::sin(p.yaw) + b * std::cos(p.yaw);
       EXPECT_NEAR(att.pitch, std::atan(std::abs(su)), 1e-9);
       EXPECT_NEAR(att.roll, std::atan(std::abs(sv) / std::sqrt(1 + su * su)), 1e-9);
-      EXPECT_NEAR(std::cos(att.pitch) * std::cos(att.roll), 1.0 / std::sqrt(1 + a * a + b * b), 1e-9);
+      EXPECT_NEAR(std::cos(att.pitch) * std::cos(att.roll), 1.0 / std::sqrt(1 + a * a + b * b),
+                  1e-9);
     }
   }
 }
@@ -46,8 +47,8 @@ TEST(WheelContactAttitude, ClosedFormOnTiltedPlanesAtManyHeadings) {
 TEST(WheelContactAttitude, TheNaiveRollIsWrongWhenPitched) {
   // Heading +x on h = x + 0.5 y: pitched and rolled at once.
   const TerrainMap m = plane(1.0, 0.5);
-  const auto att =
-      attitude::settledAttitude(m.floatLayer(layers::kElevation), m.geometry(), {16, 16, 0}, 0.2, 0.2);
+  const auto att = attitude::settledAttitude(m.floatLayer(layers::kElevation), m.geometry(),
+                                             {16, 16, 0}, 0.2, 0.2);
   const double naive = std::atan(0.5);  // atan((h_left - h_right) / T)
   EXPECT_NEAR(att.roll, std::atan(0.5 / std::sqrt(2.0)), 1e-12);
   EXPECT_GT(std::abs(att.roll - naive), 0.05);

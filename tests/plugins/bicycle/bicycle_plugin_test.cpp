@@ -18,7 +18,8 @@ class BicyclePluginTest : public ::testing::Test {
     registry_.addDirectory(test::pluginDir());
     auto set = registry_.create<PrimitiveSet>("bicycle");
     PluginContext c;
-    c.params = ParamValues::defaultsOf(registry_.find(PluginKind::primitive_set, "bicycle")->params);
+    c.params =
+        ParamValues::defaultsOf(registry_.find(PluginKind::primitive_set, "bicycle")->params);
     c.vehicle.name = "rgator";
     c.vehicle.drive = DriveType::ackermann;
     c.vehicle.wheelbase_m = 1.87;
@@ -72,7 +73,8 @@ TEST_F(BicyclePluginTest, PrimitivesAreTimedConstantSteeringArcs) {
     EXPECT_NEAR(q.y, b.y, 1e-9);
     EXPECT_NEAR(wrapAngle(q.yaw - b.yaw), 0.0, 1e-9);
     const double r = set->turningRadius();
-    const double expected = reverse ? ReedsSheppSolver(r).distance(a, b) : DubinsSolver(r).distance(a, b);
+    const double expected =
+        reverse ? ReedsSheppSolver(r).distance(a, b) : DubinsSolver(r).distance(a, b);
     EXPECT_NEAR(p->length(), expected, 1e-9);
     EXPECT_TRUE(reverse || !any_reverse);
     EXPECT_EQ(set->lattice().allowsReverse(), reverse);

@@ -11,7 +11,9 @@ namespace {
 
 using nlohmann::json;
 
-std::string config(const std::string& name) { return test::sourceDir() + "/configs/primitives/" + name; }
+std::string config(const std::string& name) {
+  return test::sourceDir() + "/configs/primitives/" + name;
+}
 
 TEST(SteerCommand, JsonHasTheWordSegmentsAndPosesEvery5cm) {
   for (const char* cfg : {"dubins.yaml", "reeds_shepp.yaml", "bicycle_rgator.yaml"}) {
@@ -46,9 +48,10 @@ TEST(SteerCommand, TextAndBadInput) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--from '0,0': expected X,Y,YAW"), std::string::npos) << bad.err;
   test::TempDir dir;
-  const auto none = dir.write("c.yaml", "vehicle:\n  include: " + test::sourceDir() +
-                                            "/configs/vehicles/jackal.yaml\nmap:\n  type: synthetic\n"
-                                            "  cells_x: 4\n  cells_y: 4\n  resolution_m: 1\n");
+  const auto none =
+      dir.write("c.yaml", "vehicle:\n  include: " + test::sourceDir() +
+                              "/configs/vehicles/jackal.yaml\nmap:\n  type: synthetic\n"
+                              "  cells_x: 4\n  cells_y: 4\n  resolution_m: 1\n");
   const auto missing = test::runCommand(std::string(TP_TPLAN) + " steer " + none.string() +
                                         " --from 0,0,0 --to 1,0,0");
   EXPECT_EQ(missing.exit_code, 2);
@@ -59,8 +62,9 @@ TEST(PrimitivesCommand, WritesNativeAndSmacFilesThatReadBack) {
   test::TempDir dir;
   for (const char* format : {"native", "smac"}) {
     const auto out = dir / (std::string(format) + ".json");
-    const auto r = test::runCommand(std::string(TP_TPLAN) + " primitives " + config("reeds_shepp.yaml") +
-                                    " --out " + out.string() + " --format " + format);
+    const auto r =
+        test::runCommand(std::string(TP_TPLAN) + " primitives " + config("reeds_shepp.yaml") +
+                         " --out " + out.string() + " --format " + format);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const LatticeFile file = readLatticeFile(out);
     EXPECT_EQ(file.primitives.size(), 32u * 5u);

@@ -14,7 +14,8 @@ std::shared_ptr<PrimitiveSet> makeReedsShepp(PluginRegistry& registry, double ra
   registry.addDirectory(test::pluginDir());
   auto set = registry.create<PrimitiveSet>("reeds_shepp");
   PluginContext c;
-  c.params = ParamValues::defaultsOf(registry.find(PluginKind::primitive_set, "reeds_shepp")->params);
+  c.params =
+      ParamValues::defaultsOf(registry.find(PluginKind::primitive_set, "reeds_shepp")->params);
   c.params.set("turning_radius_m", radius);
   set->configure(c);
   return set;

@@ -66,7 +66,8 @@ TEST_F(SlopeCostTest, CentredErrorOnAGaussianHillShrinksFourfoldPerHalving) {
     for (int iy = n / 4; iy < 3 * n / 4; ++iy)
       for (int ix = n / 4; ix < 3 * n / 4; ++ix) {
         const auto p = m.geometry().cellCenter({ix, iy});
-        err = std::max(err, std::abs(m.floatLayer(layers::kCSlope)(ix, iy) - gradNorm(p.x(), p.y())));
+        err =
+            std::max(err, std::abs(m.floatLayer(layers::kCSlope)(ix, iy) - gradNorm(p.x(), p.y())));
       }
     return err;
   };

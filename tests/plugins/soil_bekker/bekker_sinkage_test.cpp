@@ -19,7 +19,8 @@ std::vector<Case> randomCases(int count, unsigned seed) {
   std::uniform_real_distribution<double> kc(0.0, 5e4), kphi(2e5, 5e6), n(0.3, 1.5);
   std::uniform_real_distribution<double> load(20.0, 3000.0), radius(0.08, 0.5), width(0.03, 0.35);
   std::vector<Case> out;
-  for (int i = 0; i < count; ++i) out.push_back({{kc(rng), kphi(rng), n(rng)}, {load(rng), radius(rng), width(rng)}});
+  for (int i = 0; i < count; ++i)
+    out.push_back({{kc(rng), kphi(rng), n(rng)}, {load(rng), radius(rng), width(rng)}});
   return out;
 }
 
@@ -39,8 +40,8 @@ TEST(BekkerSinkage, PaperOverClassicalIsTheClosedFormFactor) {
   }
   const BekkerSoil loam{1e3, 1.8e6, 1.0};
   const RigidWheel w{41.7, 0.098, 0.04};
-  EXPECT_NEAR(sinkage(loam, w, SinkageModel::paper) / sinkage(loam, w, SinkageModel::bekker),
-              0.763, 1e-3);  // SPEC §3: "0.76 at n = 1"
+  EXPECT_NEAR(sinkage(loam, w, SinkageModel::paper) / sinkage(loam, w, SinkageModel::bekker), 0.763,
+              1e-3);  // SPEC §3: "0.76 at n = 1"
 }
 
 // The worked values of ../shared/data/terramechanics/values.md §E (computed there from the
@@ -85,10 +86,10 @@ TEST(BekkerSinkage, ScalingLaws) {
       RigidWheel heavy = c.wheel, big = c.wheel;
       heavy.load *= lambda;
       big.radius *= lambda;
-      EXPECT_NEAR(sinkage(c.soil, heavy, SinkageModel::bekker), z * std::pow(lambda, 2 / (2 * n + 1)),
-                  1e-12 * z * lambda);
-      EXPECT_NEAR(sinkage(c.soil, big, SinkageModel::bekker), z * std::pow(lambda, -1 / (2 * n + 1)),
-                  1e-12 * z);
+      EXPECT_NEAR(sinkage(c.soil, heavy, SinkageModel::bekker),
+                  z * std::pow(lambda, 2 / (2 * n + 1)), 1e-12 * z * lambda);
+      EXPECT_NEAR(sinkage(c.soil, big, SinkageModel::bekker),
+                  z * std::pow(lambda, -1 / (2 * n + 1)), 1e-12 * z);
     }
   }
 }
@@ -97,7 +98,8 @@ TEST(BekkerSinkage, TheCostIsTheSameInMillimetres) {
   for (const auto& c : randomCases(300, 5)) {
     const double n = c.soil.n;
     // k_c [N/m^(n+1)] -> [N/mm^(n+1)], k_phi [N/m^(n+2)] -> [N/mm^(n+2)], lengths in mm.
-    const BekkerSoil mm{c.soil.k_c * std::pow(1e-3, n + 1), c.soil.k_phi * std::pow(1e-3, n + 2), n};
+    const BekkerSoil mm{c.soil.k_c * std::pow(1e-3, n + 1), c.soil.k_phi * std::pow(1e-3, n + 2),
+                        n};
     const RigidWheel wheel_mm{c.wheel.load, c.wheel.radius * 1e3, c.wheel.width * 1e3};
     for (auto model : {SinkageModel::paper, SinkageModel::bekker, SinkageModel::exact}) {
       const double si = soilCost(sinkage(c.soil, c.wheel, model), c.wheel.radius);
@@ -144,7 +146,8 @@ TEST(BekkerSinkage, RejectsSoilsOutsideTheModel) {
   EXPECT_TRUE(checkSoil({0.0, 0.0, 1.0}, 0.1));
   EXPECT_FALSE(checkSoil({0.0, 5e5, 1.0}, 0.1));  // gravel: k_c = 0 is fine
   // A margin box that reaches n >= 2 has no finite upper bound.
-  EXPECT_TRUE(std::isinf(worstCaseSinkage({1e3, 1e6, 1.8}, {50, 0.1, 0.05}, SinkageModel::bekker, {})));
+  EXPECT_TRUE(
+      std::isinf(worstCaseSinkage({1e3, 1e6, 1.8}, {50, 0.1, 0.05}, SinkageModel::bekker, {})));
 }
 
 }  // namespace

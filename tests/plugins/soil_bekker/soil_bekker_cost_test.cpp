@@ -6,6 +6,7 @@
 #include "bekker_sinkage.hpp"
 #include "soil_table.hpp"
 #include "test_support.hpp"
+#include "tp/config/vehicle_file.hpp"
 #include "tp/plugins/plugin_registry.hpp"
 
 namespace tp {
@@ -13,16 +14,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-Vehicle jackal() {
-  Vehicle v;
-  v.name = "jackal";
-  v.mass_kg = 17.0;
-  v.wheels = 4;
-  v.wheel_radius_m = 0.098;
-  v.tyre_width_m = 0.04;
-  v.sinkage_limit = 0.5;
-  return v;
-}
+Vehicle jackal() { return loadVehicleFile(test::sourceDir() + "/configs/vehicles/jackal.yaml"); }
 
 class SoilBekkerCostTest : public ::testing::Test {
  protected:
@@ -30,7 +22,8 @@ class SoilBekkerCostTest : public ::testing::Test {
                                  const std::string& model = "bekker", Vehicle v = jackal()) {
     registry_.addDirectory(test::pluginDir());
     PluginContext c;
-    c.params = ParamValues::defaultsOf(registry_.find(PluginKind::cost_term, "soil_bekker")->params);
+    c.params =
+        ParamValues::defaultsOf(registry_.find(PluginKind::cost_term, "soil_bekker")->params);
     c.params.set("table", table);
     c.params.set("model", model);
     c.vehicle = v;
@@ -57,7 +50,7 @@ TEST_F(SoilBekkerCostTest, RasterIsTheFormulaPerLabelAndTheBoundDominates) {
   TerrainMap m = labelled({"pavement", "gravel", "wood_chips", "loam", "grass", "sand"});
   term->update(m, m.geometry().full());
   const auto table = soil::loadSoilTable(test::sourceDir() + "/configs/soils/paper.yaml", 0.04);
-  const soil::RigidWheel wheel{17.0 * 9.80665 / 4, 0.098, 0.04};
+  const soil::RigidWheel wheel{jackal().wheelLoadN(), 0.098, 0.04};
   const auto& labels = m.labelLayer(layers::kSoilLabel);
   for (int ix = 0; ix < 8; ++ix) {
     const auto& entry = table.at(labels.legend[labels(ix, 0)]);

@@ -31,9 +31,12 @@ sinkage_limit: 0.8
 std::string config(const std::string& planner_extra = "", const std::string& map_extra = "") {
   return "seed: 5\nvehicle: {include: vehicle.yaml}\n"
          "map: {type: synthetic, cells_x: 300, cells_y: 300, resolution_m: 0.1, amplitude_m: 0.0, "
-         "obstacle_density: 0.0" + map_extra + "}\n"
+         "obstacle_density: 0.0" +
+         map_extra +
+         "}\n"
          "cost_terms: [{type: slope}]\nprimitives: {type: dubins}\n"
-         "global_planner: {type: vd_rrt_star" + planner_extra + "}\n";
+         "global_planner: {type: vd_rrt_star" +
+         planner_extra + "}\n";
 }
 
 AssembledPipeline assemble(const test::TempDir& dir, const std::string& text,
@@ -45,7 +48,8 @@ AssembledPipeline assemble(const test::TempDir& dir, const std::string& text,
   return assemblePipeline(loadPipelineConfig(file, registry), registry, edit);
 }
 
-PlanRequest request(Pose2 start, Pose2 goal, double seconds, std::uint64_t iterations = UINT64_MAX) {
+PlanRequest request(Pose2 start, Pose2 goal, double seconds,
+                    std::uint64_t iterations = UINT64_MAX) {
   PlanRequest r;
   r.start = start;
   r.goal = goal;

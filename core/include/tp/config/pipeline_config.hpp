@@ -20,10 +20,10 @@ namespace tp {
 struct PluginSlot {
   PluginKind kind = PluginKind::cost_term;
   std::string type;
-  std::string name;     // instance name; defaults to the type
-  double weight = 1.0;  // lambda of a cost term in J(e); unused for other kinds
+  std::string name;                   // instance name; defaults to the type
+  double weight = 1.0;                // lambda of a cost term in J(e); unused for other kinds
   std::optional<double> fuse_weight;  // overrides the term's declared factor in c_total
-  ParamValues params;   // validated against the plugin's schema
+  ParamValues params;                 // validated against the plugin's schema
   SourceMark where;
 };
 

@@ -21,7 +21,9 @@ struct CellRegion {
   int height() const { return std::max(0, iy1 - iy0); }
   bool empty() const { return width() == 0 || height() == 0; }
   std::int64_t cellCount() const { return std::int64_t(width()) * height(); }
-  bool contains(CellIndex c) const { return c.ix >= ix0 && c.ix < ix1 && c.iy >= iy0 && c.iy < iy1; }
+  bool contains(CellIndex c) const {
+    return c.ix >= ix0 && c.ix < ix1 && c.iy >= iy0 && c.iy < iy1;
+  }
 
   // Smallest region covering both; the empty region is the identity.
   CellRegion united(const CellRegion& o) const;

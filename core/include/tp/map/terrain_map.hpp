@@ -39,7 +39,9 @@ class TerrainMap {
   LabelLayer& addLabelLayer(const std::string& name);
   bool hasFloatLayer(const std::string& name) const { return floats_.count(name) != 0; }
   bool hasLabelLayer(const std::string& name) const { return labels_.count(name) != 0; }
-  bool hasLayer(const std::string& name) const { return hasFloatLayer(name) || hasLabelLayer(name); }
+  bool hasLayer(const std::string& name) const {
+    return hasFloatLayer(name) || hasLabelLayer(name);
+  }
   // Throw InputError naming the missing layer and the layers that exist.
   FloatLayer& floatLayer(const std::string& name);
   const FloatLayer& floatLayer(const std::string& name) const;

@@ -24,7 +24,8 @@ class PlanBudget {
   using Clock = std::chrono::steady_clock;
 
   PlanBudget() = default;
-  PlanBudget(double seconds, std::uint64_t max_iterations = std::numeric_limits<std::uint64_t>::max(),
+  PlanBudget(double seconds,
+             std::uint64_t max_iterations = std::numeric_limits<std::uint64_t>::max(),
              const CancelToken* cancel = nullptr);
 
   void start() { start_ = Clock::now(); }

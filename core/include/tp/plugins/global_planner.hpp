@@ -23,10 +23,10 @@ struct PlanRequest {
 
 struct PlanResult {
   PlanStatus status;
-  Path path;                             // dense samples of the returned path
-  double cost = 0.0;                     // J of the path
+  Path path;          // dense samples of the returned path
+  double cost = 0.0;  // J of the path
   double length_m = 0.0;
-  std::map<std::string, double> stats;   // iterations, nodes, first_solution_s, ...
+  std::map<std::string, double> stats;  // iterations, nodes, first_solution_s, ...
 };
 
 // A planner from start to goal on the shared map and cost (Nav2's GlobalPlanner is the model):

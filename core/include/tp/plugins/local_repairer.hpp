@@ -13,16 +13,16 @@
 namespace tp {
 
 struct RepairRequest {
-  Pose2 vehicle;     // where the repair starts (the vehicle's state)
+  Pose2 vehicle;  // where the repair starts (the vehicle's state)
   PlanBudget budget;
 };
 
 struct RepairResult {
   PlanStatus status;
-  Path detour;                           // from the vehicle back onto the backbone
+  Path detour;  // from the vehicle back onto the backbone
   double cost = 0.0;
-  std::size_t rejoin_index = 0;          // sample of the backbone where the detour rejoins
-  std::map<std::string, double> stats;   // expansions, updated_edges, ms
+  std::size_t rejoin_index = 0;         // sample of the backbone where the detour rejoins
+  std::map<std::string, double> stats;  // expansions, updated_edges, ms
 };
 
 // An incremental planner that keeps a backbone path valid as the map changes (D* Lite family).

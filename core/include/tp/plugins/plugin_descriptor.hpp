@@ -35,12 +35,20 @@ struct PluginDescriptor {
 template <class T>
 constexpr PluginKind kindOf();
 template <>
-constexpr PluginKind kindOf<CostTerm>() { return PluginKind::cost_term; }
+constexpr PluginKind kindOf<CostTerm>() {
+  return PluginKind::cost_term;
+}
 template <>
-constexpr PluginKind kindOf<PrimitiveSet>() { return PluginKind::primitive_set; }
+constexpr PluginKind kindOf<PrimitiveSet>() {
+  return PluginKind::primitive_set;
+}
 template <>
-constexpr PluginKind kindOf<GlobalPlanner>() { return PluginKind::global_planner; }
+constexpr PluginKind kindOf<GlobalPlanner>() {
+  return PluginKind::global_planner;
+}
 template <>
-constexpr PluginKind kindOf<LocalRepairer>() { return PluginKind::local_repairer; }
+constexpr PluginKind kindOf<LocalRepairer>() {
+  return PluginKind::local_repairer;
+}
 
 }  // namespace tp

@@ -24,15 +24,19 @@ inline constexpr const char* kInterfaceVersionSymbol = "tp_plugin_interface_vers
 inline constexpr const char* kDescriptorSymbol = "tp_plugin_descriptor";
 }  // namespace tp::plugin_abi
 
-#define TP_PLUGIN(Interface, Class, TypeName, Version, Summary)                               \
-  namespace tp_plugin_exports {                                                               \
-  static int interfaceVersion() { return TP_PLUGIN_INTERFACE_VERSION; }                       \
-  static const ::tp::PluginDescriptor& descriptor() {                                         \
-    static const ::tp::PluginDescriptor d{                                                    \
-        TypeName, Version, TP_PLUGIN_INTERFACE_VERSION, Summary, Class::schema(),             \
+#define TP_PLUGIN(Interface, Class, TypeName, Version, Summary)                                  \
+  namespace tp_plugin_exports {                                                                  \
+  static int interfaceVersion() { return TP_PLUGIN_INTERFACE_VERSION; }                          \
+  static const ::tp::PluginDescriptor& descriptor() {                                            \
+    static const ::tp::PluginDescriptor d{                                                       \
+        TypeName,                                                                                \
+        Version,                                                                                 \
+        TP_PLUGIN_INTERFACE_VERSION,                                                             \
+        Summary,                                                                                 \
+        Class::schema(),                                                                         \
         ::tp::PluginFactory<Interface>([] { return std::unique_ptr<Interface>(new Class()); })}; \
-    return d;                                                                                 \
-  }                                                                                           \
-  }                                                                                           \
-  BOOST_DLL_ALIAS(tp_plugin_exports::interfaceVersion, tp_plugin_interface_version)           \
+    return d;                                                                                    \
+  }                                                                                              \
+  }                                                                                              \
+  BOOST_DLL_ALIAS(tp_plugin_exports::interfaceVersion, tp_plugin_interface_version)              \
   BOOST_DLL_ALIAS(tp_plugin_exports::descriptor, tp_plugin_descriptor)

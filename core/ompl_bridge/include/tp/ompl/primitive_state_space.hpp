@@ -1,7 +1,7 @@
 #pragma once
 
-#include <memory>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <memory>
 
 #include "tp/geometry/pose.hpp"
 #include "tp/plugins/primitive_set.hpp"
