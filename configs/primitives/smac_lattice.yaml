@@ -1,7 +1,8 @@
 # Dubins steering with the lattice read from a Nav2 Smac Planner primitive file instead of
-# generated (write one with: tplan primitives configs/primitives/dubins.yaml --format smac
-# --out /tmp/smac.json). The file's grid and headings are used; its arcs must not be tighter
-# than the Jackal's 0.5 m.
+# generated. jackal_16_smac.json was written by
+#   tplan primitives configs/primitives/dubins.yaml --format smac --out configs/primitives/jackal_16_smac.json
+# and any Smac file works the same way (its grid and headings are used; its arcs must not be
+# tighter than the vehicle's R_min; in-place rotations are skipped and reported).
 vehicle:
   include: ../vehicles/jackal.yaml
 map:
@@ -11,4 +12,4 @@ map:
   resolution_m: 0.5
 primitives:
   type: dubins
-  lattice_file: /tmp/smac.json
+  lattice_file: jackal_16_smac.json   # relative to this file

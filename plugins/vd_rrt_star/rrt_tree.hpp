@@ -1,6 +1,11 @@
 #pragma once
 
+// nanoflann 1.4's dynamic index trips GCC 12's -Wmaybe-uninitialized on its root_bbox member
+// (a false positive inside the library's header), so that warning is off for this header only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <nanoflann.hpp>
+#pragma GCC diagnostic pop
 
 #include <limits>
 #include <memory>

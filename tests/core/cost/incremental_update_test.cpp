@@ -71,8 +71,9 @@ TEST_F(IncrementalUpdate, EqualsAFullRebuildAndReportsWhatChanged) {
     for (int iy = 0; iy < p.cells_y; ++iy)
       for (int ix = 0; ix < p.cells_x; ++ix) {
         const float x = old(ix, iy), y = incremental.floatLayer(layer)(ix, iy);
-        if (std::memcmp(&x, &y, sizeof x) != 0)
+        if (std::memcmp(&x, &y, sizeof x) != 0) {
           ASSERT_TRUE(changed.at(layer).contains({ix, iy})) << layer << " " << ix << "," << iy;
+        }
       }
   }
   EXPECT_EQ(changed.at(layers::kCSlope), (CellRegion{39, 29, 91, 71}));  // reach 1
