@@ -1,42 +1,8 @@
 #include "tp/pipeline/pipeline_assembly.hpp"
 
+#include "tp/pipeline/plugin_factory.hpp"
+
 namespace tp {
-
-namespace {
-
-PluginContext contextFor(const PipelineConfig& config, const PluginSlot& slot) {
-  PluginContext c;
-  c.instance_name = slot.name;
-  c.params = slot.params;
-  c.vehicle = config.vehicle;
-  c.seed = config.seed;
-  c.config_dir = config.file.parent_path();
-  return c;
-}
-
-// Runs one plugin step; turns whatever it throws into an InputError that says which section.
-template <class F>
-auto guarded(const PluginSlot& slot, const char* step, F&& f) {
-  try {
-    return f();
-  } catch (const std::exception& e) {
-    throw PluginError(slot.where.str() + ": " + toString(slot.kind) + " '" + slot.name + "' (" +
-                      slot.type + ") " + step + " failed: " + e.what());
-  }
-}
-
-template <class T, class Context>
-std::shared_ptr<T> makePlugin(const PluginRegistry& registry, const PluginSlot& slot,
-                              const Context& context) {
-  auto object = guarded(slot, "construction", [&] { return registry.create<T>(slot.type); });
-  guarded(slot, "configure", [&] {
-    object->configure(context);
-    return 0;
-  });
-  return object;
-}
-
-}  // namespace
 
 AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
                                    const MapEdit& edit_map) {
@@ -45,7 +11,7 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   if (edit_map) edit_map(*p.map);
   std::vector<CostTermInstance> terms;
   for (const auto& slot : config.cost_terms) {
-    auto term = makePlugin<CostTerm>(registry, slot, contextFor(config, slot));
+    auto term = makeConfiguredPlugin<CostTerm>(registry, slot, pluginContext(config, slot));
     const double fuse = slot.fuse_weight.value_or(term->layers().fuse_weight);
     terms.push_back({slot.name, slot.weight, fuse, std::move(term)});
   }
@@ -57,22 +23,22 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
       *p.map, p.cost_model, config.vehicle,
       EdgeEvaluatorParams{int(config.cost_model.integer("quadrature_order"))});
   if (config.primitives)
-    p.primitives = makePlugin<PrimitiveSet>(registry, *config.primitives,
-                                            contextFor(config, *config.primitives));
+    p.primitives = makeConfiguredPlugin<PrimitiveSet>(registry, *config.primitives,
+                                                      pluginContext(config, *config.primitives));
   auto plannerContext = [&](const PluginSlot& slot) {
     PlannerContext c;
-    static_cast<PluginContext&>(c) = contextFor(config, slot);
+    static_cast<PluginContext&>(c) = pluginContext(config, slot);
     c.map = p.map.get();
     c.primitives = p.primitives.get();
     c.evaluator = p.evaluator.get();
     return c;
   };
   if (config.global_planner)
-    p.global_planner = makePlugin<GlobalPlanner>(registry, *config.global_planner,
-                                                 plannerContext(*config.global_planner));
+    p.global_planner = makeConfiguredPlugin<GlobalPlanner>(registry, *config.global_planner,
+                                                           plannerContext(*config.global_planner));
   if (config.local_repairer)
-    p.local_repairer = makePlugin<LocalRepairer>(registry, *config.local_repairer,
-                                                 plannerContext(*config.local_repairer));
+    p.local_repairer = makeConfiguredPlugin<LocalRepairer>(registry, *config.local_repairer,
+                                                           plannerContext(*config.local_repairer));
   return p;
 }
 
