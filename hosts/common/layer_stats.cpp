@@ -22,4 +22,11 @@ nlohmann::json layerStats(const FloatLayer& layer) {
   return s;
 }
 
+nlohmann::json mapSummary(const std::string& source, const GridGeometry& g) {
+  return {{"source", source},
+          {"cells", {g.nx(), g.ny()}},
+          {"resolution_m", g.resolution()},
+          {"origin", {g.origin().x(), g.origin().y()}}};
+}
+
 }  // namespace tp::hosts

@@ -10,4 +10,7 @@ namespace tp::hosts {
 // (obstacle) cells, for JSON summaries.
 nlohmann::json layerStats(const FloatLayer& layer);
 
+// {source, cells, resolution_m, origin} of a map, the `map` object of the hosts' summaries.
+nlohmann::json mapSummary(const std::string& source, const GridGeometry& geometry);
+
 }  // namespace tp::hosts

@@ -36,11 +36,7 @@ json summarize(const PipelineConfig& config, const AssembledPipeline& p, double 
           {"config", config.file.string()},
           {"seed", config.seed},
           {"vehicle", config.vehicle.name},
-          {"map",
-           {{"source", config.map.type},
-            {"cells", {g.nx(), g.ny()}},
-            {"resolution_m", g.resolution()},
-            {"origin", {g.origin().x(), g.origin().y()}}}},
+          {"map", hosts::mapSummary(config.map.type, g)},
           {"layers", layers},
           {"cost_terms", terms},
           {"timing_ms", {{"map_build", build_ms}, {"cost_update", cost_ms}}}};
