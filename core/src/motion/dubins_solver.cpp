@@ -1,5 +1,7 @@
 #include "tp/motion/dubins_solver.hpp"
 
+#include "tp/motion/same_state.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -13,8 +15,10 @@ namespace tp {
 namespace {
 
 using motion::kPi;
+using motion::kSameState;
 using motion::kTwoPi;
 using motion::mod2Pi;
+using motion::sameState;
 
 // Two circles closer than this (in radii) count as touching: an inner tangent of length 0.
 constexpr double kTangentSlack = 1e-10;
@@ -275,21 +279,6 @@ DubinsSolver::DubinsSolver(double turning_radius_m) : radius_(turning_radius_m) 
     throw InputError("Dubins turning radius must be a finite number > 0 m, got " +
                      std::to_string(radius_) + " m");
 }
-
-namespace {
-
-// States closer than this (m and rad) are one state and joined by the empty path, which ends
-// within tolerance of the goal: below it the geometry is rounding noise, and a goal 1e-12 m to
-// the side or 1e-10 m behind would otherwise cost a full loop.
-constexpr double kSameState = 1e-9;
-
-bool sameState(const Pose2& a, const Pose2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return dx * dx + dy * dy < kSameState * kSameState &&
-         std::abs(wrapAngle(b.yaw - a.yaw)) < kSameState;
-}
-
-}  // namespace
 
 // A goal straight ahead up to rounding (heading and lateral offset within kSameState) is
 // reached by the straight: nothing can be shorter than the distance, and the solver's algebra

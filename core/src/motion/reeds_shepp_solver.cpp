@@ -1,5 +1,7 @@
 #include "tp/motion/reeds_shepp_solver.hpp"
 
+#include "tp/motion/same_state.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -12,6 +14,8 @@ namespace tp {
 namespace {
 
 using motion::kPi;
+using motion::kSameState;
+using motion::sameState;
 using motion::wrapPi;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -263,16 +267,6 @@ ReedsSheppSolver::ReedsSheppSolver(double turning_radius_m) : radius_(turning_ra
 }
 
 namespace {
-
-// As for Dubins: states closer than this (m and rad) are one state, joined by the empty path
-// (the formulas would return a cusp word of length ~sqrt(noise) there).
-constexpr double kSameState = 1e-9;
-
-bool sameState(const Pose2& a, const Pose2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return dx * dx + dy * dy < kSameState * kSameState &&
-         std::abs(wrapAngle(b.yaw - a.yaw)) < kSameState;
-}
 
 // A goal straight ahead or behind up to rounding is reached by the straight; the formulas
 // would reject its arcs of -1e-9 (noise over a tiny distance) and pick a cusp word instead.
