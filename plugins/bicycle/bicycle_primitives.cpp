@@ -1,6 +1,7 @@
 #include "bicycle_primitives.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "tp/diagnostics.hpp"
@@ -16,10 +17,17 @@ std::string at(const PluginContext& c, const char* name) {
   return w.empty() ? "" : w + ": ";
 }
 
-double wheelbaseOf(const PluginContext& c) {
-  const double given = c.params.number("wheelbase_m");
+// The parameter when it is set (> 0), else the vehicle's value when that is (> 0): the
+// "0 = the vehicle's" convention of every bicycle parameter.
+std::optional<double> paramOrVehicle(const PluginContext& c, const char* name, double vehicle) {
+  const double given = c.params.number(name);
   if (given > 0.0) return given;
-  if (c.vehicle.wheelbase_m > 0.0) return c.vehicle.wheelbase_m;
+  if (vehicle > 0.0) return vehicle;
+  return std::nullopt;
+}
+
+double wheelbaseOf(const PluginContext& c) {
+  if (auto v = paramOrVehicle(c, "wheelbase_m", c.vehicle.wheelbase_m)) return *v;
   throw InputError(at(c, "wheelbase_m") + "wheelbase_m is 0 (use the vehicle's) but vehicle '" +
                    c.vehicle.name + "' gives no wheelbase_m; set one of them (> 0 m)");
 }
@@ -27,9 +35,8 @@ double wheelbaseOf(const PluginContext& c) {
 // The vehicle's phi_max, or the one its R_min implies (a differential-drive vehicle file gives
 // only R_min): atan(L / R_min).
 double maxSteeringOf(const PluginContext& c, double wheelbase) {
-  const double given = c.params.number("max_steering_angle_rad");
-  if (given > 0.0) return given;
-  if (c.vehicle.max_steering_angle_rad > 0.0) return c.vehicle.max_steering_angle_rad;
+  if (auto v = paramOrVehicle(c, "max_steering_angle_rad", c.vehicle.max_steering_angle_rad))
+    return *v;
   if (c.vehicle.min_turning_radius_m > 0.0)
     return std::atan(wheelbase / c.vehicle.min_turning_radius_m);
   throw InputError(at(c, "max_steering_angle_rad") +
@@ -39,9 +46,7 @@ double maxSteeringOf(const PluginContext& c, double wheelbase) {
 }
 
 double speedOf(const PluginContext& c) {
-  const double given = c.params.number("speed_mps");
-  if (given > 0.0) return given;
-  if (c.vehicle.speed_mps > 0.0) return c.vehicle.speed_mps;
+  if (auto v = paramOrVehicle(c, "speed_mps", c.vehicle.speed_mps)) return *v;
   throw InputError(at(c, "speed_mps") + "speed_mps is 0 (use the vehicle's) but vehicle '" +
                    c.vehicle.name + "' gives no speed_mps; set one of them (> 0 m/s)");
 }

@@ -54,7 +54,7 @@ struct VdRrtStar::Search {
   double best = INFINITY;
 };
 
-Pose2 VdRrtStar::sample(Search&, const Pose2& goal) {
+Pose2 VdRrtStar::sample(const Pose2& goal) {
   if (uniform() < goal_bias_) return goal;
   const CellIndex c = sampler_.draw(uniform(), uniform(), uniform(), uniform());
   const GridGeometry& g = context_.map->geometry();
@@ -126,7 +126,7 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
   for (; !budget.cancelled() && !budget.timeUp() && !(max_iterations_ && it >= max_iterations_) &&
          !budget.iterationsUp(it);
        ++it) {
-    Pose2 q = sample(s, request.goal);
+    Pose2 q = sample(request.goal);
     const bool to_goal = q.x == request.goal.x && q.y == request.goal.y;
     const std::size_t near = s.tree.nearest(q, 1).front();
     const double d = euclid(s.tree[near].pose, q);

@@ -24,7 +24,7 @@ class VdRrtStar final : public GlobalPlanner {
  private:
   struct Search;  // the state of one plan() call
   std::optional<PlanStatus> checkEndpoints(const PlanRequest& request) const;
-  Pose2 sample(Search& s, const Pose2& goal);
+  Pose2 sample(const Pose2& goal);
   double radius(std::size_t n) const;
   double uniform();
 
