@@ -45,7 +45,6 @@ double msSince(Clock::time_point t0) {
 
 AssembledPipeline assemble(const Options& o, const PipelineConfig& config,
                            const PluginRegistry& registry, json& timing) {
-  const auto t0 = Clock::now();
   double soil_ms = 0;
   MapEdit edit;
   if (o.soil_seed)
@@ -56,8 +55,9 @@ AssembledPipeline assemble(const Options& o, const PipelineConfig& config,
     };
   try {
     AssembledPipeline costed = assemblePipeline(config, registry, edit);
-    timing["map_build"] = msSince(t0) - soil_ms;
+    timing["map_build"] = costed.timing_ms.at("map_build");
     timing["soil_overlay"] = soil_ms;
+    timing["cost_update"] = costed.timing_ms.at("cost_update");
     return costed;
   } catch (const InputError& e) {
     if (o.soil_seed) throw;
@@ -202,9 +202,6 @@ Action addCostmapCommand(CLI::App& app) {
     hosts::OutputDirectory out(o->out);  // before the work: an unwritable --out fails fast
     json timing = json::object();
     AssembledPipeline costed = assemble(*o, config, registry, timing);
-    const auto t1 = Clock::now();
-    costed.cost_model.updateAll(*costed.map);  // timed on its own: assembly computed it once
-    timing["cost_update"] = msSince(t1);
     for (const auto& t : costed.cost_model.terms())
       for (const auto& w : t.term->warnings())
         std::cerr << "warning: " << t.name << ": " << w << "\n";

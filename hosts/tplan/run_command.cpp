@@ -1,4 +1,3 @@
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -16,15 +15,9 @@ namespace tp::cli {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-json summarize(const PipelineConfig& config, const AssembledPipeline& p, double build_ms,
-               double cost_ms) {
+json summarize(const PipelineConfig& config, const AssembledPipeline& p) {
   const GridGeometry& g = p.map->geometry();
   json layers = json::object();
   for (const auto& name : p.map->layerNames())
@@ -39,7 +32,7 @@ json summarize(const PipelineConfig& config, const AssembledPipeline& p, double 
           {"map", hosts::mapSummary(config.map.type, g)},
           {"layers", layers},
           {"cost_terms", terms},
-          {"timing_ms", {{"map_build", build_ms}, {"cost_update", cost_ms}}}};
+          {"timing_ms", p.timing_ms}};
 }
 
 void writeOutputs(const std::string& dir, const AssembledPipeline& p, const json& summary) {
@@ -68,15 +61,11 @@ Action addRunCommand(CLI::App& app) {
     registry.addDefaultDirectories();
     PipelineConfig config = loadPipelineConfig(o->config, registry);
     if (o->seed) config.seed = *o->seed;
-    const auto t0 = Clock::now();
     AssembledPipeline p = assemblePipeline(config, registry);
-    const double build_ms = msSince(t0);
-    const auto t1 = Clock::now();
-    p.cost_model.updateAll(*p.map);  // timed on its own: the full rebuild of every cost layer
     for (const auto& t : p.cost_model.terms())
       for (const auto& w : t.term->warnings())
         std::cerr << "warning: " << t.name << ": " << w << "\n";
-    const json summary = summarize(config, p, build_ms, msSince(t1));
+    const json summary = summarize(config, p);
     if (!o->out.empty()) writeOutputs(o->out, p, summary);
     std::cout << summary.dump(2) << "\n";
     return int(kOk);

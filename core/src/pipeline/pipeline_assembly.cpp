@@ -1,13 +1,21 @@
 #include "tp/pipeline/pipeline_assembly.hpp"
 
+#include <chrono>
+
 #include "tp/pipeline/plugin_factory.hpp"
 
 namespace tp {
 
 AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
                                    const MapEdit& edit_map) {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
   AssembledPipeline p;
+  const auto t_map = Clock::now();
   p.map = std::make_unique<TerrainMap>(buildMap(config.map, config.seed));
+  p.timing_ms["map_build"] = ms(t_map);
   if (edit_map) edit_map(*p.map);
   std::vector<CostTermInstance> terms;
   for (const auto& slot : config.cost_terms) {
@@ -18,7 +26,9 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   const FusionParams fusion{config.cost_model.number("c_high"),
                             config.cost_model.number("unknown_cost")};
   p.cost_model = CostModel(std::move(terms), *p.map, fusion);
+  const auto t_cost = Clock::now();
   p.cost_model.updateAll(*p.map);
+  p.timing_ms["cost_update"] = ms(t_cost);
   p.evaluator = std::make_unique<EdgeEvaluator>(
       *p.map, p.cost_model, config.vehicle,
       EdgeEvaluatorParams{int(config.cost_model.integer("quadrature_order"))});

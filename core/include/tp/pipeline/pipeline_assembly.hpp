@@ -1,7 +1,9 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
+#include <string>
 
 #include "tp/config/pipeline_config.hpp"
 #include "tp/cost/cost_model.hpp"
@@ -22,6 +24,9 @@ struct AssembledPipeline {
   std::shared_ptr<PrimitiveSet> primitives;
   std::shared_ptr<GlobalPlanner> global_planner;
   std::shared_ptr<LocalRepairer> local_repairer;
+  // Wall time of the assembly's steps in ms: "map_build" (the map source) and "cost_update"
+  // (the first full rebuild of every cost layer), for the hosts' summaries.
+  std::map<std::string, double> timing_ms;
 };
 
 // Builds the map from its source, computes every cost layer, makes every plugin and calls
