@@ -16,7 +16,9 @@ TerrainSampler::TerrainSampler(const FloatLayer& c, const FloatLayer& lethal)
   buildTop();
 }
 
-void TerrainSampler::update(const FloatLayer& c, const FloatLayer& lethal, const CellRegion& r) {
+void TerrainSampler::update(const FloatLayer& c, const FloatLayer& lethal,
+                            const CellRegion& changed) {
+  const CellRegion r = changed.intersected({0, 0, nx_, ny_});
   if (r.empty()) return;
   for (int by = r.iy0 / kBlock; by <= (r.iy1 - 1) / kBlock && by < bny_; ++by)
     for (int bx = r.ix0 / kBlock; bx <= (r.ix1 - 1) / kBlock && bx < bnx_; ++bx)

@@ -41,6 +41,12 @@ void VdRrtStar::configure(const PlannerContext& c) {
       rrt::TerrainSampler(c.map->floatLayer(layers::kCTotal), c.map->floatLayer(kLethalLayer));
 }
 
+void VdRrtStar::onMapUpdate(const std::vector<CellRegion>& changed) {
+  const FloatLayer& cost = context_.map->floatLayer(layers::kCTotal);
+  const FloatLayer& lethal = context_.map->floatLayer(kLethalLayer);
+  for (const CellRegion& r : changed) sampler_.update(cost, lethal, r);
+}
+
 double VdRrtStar::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
 
 double VdRrtStar::radius(std::size_t n) const {

@@ -20,6 +20,7 @@ class VdRrtStar final : public GlobalPlanner {
 
   void configure(const PlannerContext& context) override;
   PlanResult plan(const PlanRequest& request) override;
+  void onMapUpdate(const std::vector<CellRegion>& changed) override;
 
  private:
   struct Search;  // the state of one plan() call

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "test_support.hpp"
+#include "tp/interface_version.hpp"
 
 namespace tp {
 namespace {
@@ -23,7 +24,7 @@ TEST(TplanCli, PluginsJsonListsEveryPluginWithItsSchema) {
       std::find_if(list.begin(), list.end(), [](auto& p) { return p["type"] == "slope"; });
   ASSERT_NE(slope, list.end());
   EXPECT_EQ((*slope)["kind"], "cost_term");
-  EXPECT_EQ((*slope)["interface_version"], 1);
+  EXPECT_EQ((*slope)["interface_version"], kInterfaceVersion);
   EXPECT_TRUE((*slope)["version"].is_string());
   const auto& tau = (*slope)["params"][0];
   for (const char* key : {"name", "type", "default", "unit", "min", "max", "doc"})

@@ -12,6 +12,7 @@ namespace tp {
 CostTerm::~CostTerm() = default;
 PrimitiveSet::~PrimitiveSet() = default;
 GlobalPlanner::~GlobalPlanner() = default;
+void GlobalPlanner::onMapUpdate(const std::vector<CellRegion>&) {}
 LocalRepairer::~LocalRepairer() = default;
 
 double Primitive::length() const {

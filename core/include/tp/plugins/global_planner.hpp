@@ -3,8 +3,10 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "tp/geometry/pose.hpp"
+#include "tp/map/cell_region.hpp"
 #include "tp/plan/plan_budget.hpp"
 #include "tp/plan/plan_outcome.hpp"
 #include "tp/plugins/plugin_context.hpp"
@@ -30,13 +32,18 @@ struct PlanResult {
 };
 
 // A planner from start to goal on the shared map and cost (Nav2's GlobalPlanner is the model):
-// configure() once, then any number of plan() calls.
+// configure() once, then any number of plan() calls, with onMapUpdate() between them whenever
+// the cost model has changed the map.
 class GlobalPlanner {
  public:
   virtual ~GlobalPlanner();  // out of line: the vtable lives in tp_core
 
   virtual void configure(const PlannerContext& context) = 0;
   virtual PlanResult plan(const PlanRequest& request) = 0;
+  // The cost model changed these regions (fused cost or lethal cells). A planner that caches
+  // something derived from the map (VD-RRT*'s sampling table) refreshes it here; the default
+  // caches nothing.
+  virtual void onMapUpdate(const std::vector<CellRegion>& changed);
 };
 
 }  // namespace tp
