@@ -201,6 +201,9 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
   }
   result.stats["iterations"] = double(it);
   result.stats["nodes"] = double(s.tree.size());
+  if (request.record_tree)
+    for (std::size_t i = 0; i < s.tree.size(); ++i)
+      if (s.tree[i].parent != TreeNode::kNoParent) result.tree.push_back(s.tree[i].edge);
   if (s.goal_node == TreeNode::kNoParent) {
     const bool out_of_time = budget.timeUp();
     result.status =

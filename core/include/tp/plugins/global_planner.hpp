@@ -10,6 +10,7 @@
 #include "tp/plan/plan_budget.hpp"
 #include "tp/plan/plan_outcome.hpp"
 #include "tp/plugins/plugin_context.hpp"
+#include "tp/plugins/primitive_set.hpp"
 
 namespace tp {
 
@@ -20,6 +21,7 @@ struct PlanRequest {
   Pose2 goal;
   PlanBudget budget;
   bool stop_at_first_solution = false;
+  bool record_tree = false;  // fill PlanResult::tree (for pictures; costs memory)
   std::function<void(double, double)> on_improvement;
 };
 
@@ -29,6 +31,8 @@ struct PlanResult {
   double cost = 0.0;  // J of the path
   double length_m = 0.0;
   std::map<std::string, double> stats;  // iterations, nodes, first_solution_s, ...
+  // The edges the search explored (each from its parent node), when request.record_tree.
+  std::vector<Primitive> tree;
 };
 
 // A planner from start to goal on the shared map and cost (Nav2's GlobalPlanner is the model):
