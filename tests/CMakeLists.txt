@@ -22,7 +22,8 @@ function(tp_add_test_binary name dir)
 endfunction()
 
 tp_add_test_binary(tp_core_tests core tp_ompl tp_ompl_bridge)
-tp_add_test_binary(tp_plugin_tests plugins tp_soil_bekker_model tp_attitude_model tp_ompl)
+get_property(TP_PLUGIN_TEST_LIBRARIES GLOBAL PROPERTY TP_PLUGIN_TEST_LIBRARIES)
+tp_add_test_binary(tp_plugin_tests plugins ${TP_PLUGIN_TEST_LIBRARIES} tp_ompl)
 tp_add_test_binary(tp_host_tests hosts tp_host_common)
 
 # Installs the project into a temporary prefix and builds examples/ against it.

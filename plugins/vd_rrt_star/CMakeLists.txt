@@ -3,3 +3,4 @@ target_include_directories(tp_vd_rrt_star_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(tp_vd_rrt_star_parts PUBLIC tp_core)
 tp_add_plugin(vd_rrt_star vd_rrt_star.cpp)
 target_link_libraries(tp_plugin_vd_rrt_star PRIVATE tp_vd_rrt_star_parts)
+tp_plugin_test_library(tp_vd_rrt_star_parts)
