@@ -4,4 +4,7 @@ add_executable(tp_bench ${TP_BENCH_SOURCES})
 target_link_libraries(tp_bench PRIVATE tp_core tp_ompl benchmark::benchmark_main)
 target_compile_definitions(tp_bench PRIVATE TP_PLUGIN_DIR="${TP_PLUGIN_OUTPUT_DIR}"
                                             TP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(tp_bench tp_plugin_slope tp_plugin_soil_bekker tp_plugin_attitude)
+get_property(TP_PLUGIN_TARGETS GLOBAL PROPERTY TP_PLUGIN_TARGETS)
+add_dependencies(tp_bench ${TP_PLUGIN_TARGETS})
+get_property(TP_PLUGIN_TEST_LIBRARIES GLOBAL PROPERTY TP_PLUGIN_TEST_LIBRARIES)
+target_link_libraries(tp_bench PRIVATE ${TP_PLUGIN_TEST_LIBRARIES})
