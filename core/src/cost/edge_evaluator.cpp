@@ -19,6 +19,7 @@ EdgeEvaluator::EdgeEvaluator(const TerrainMap& map, const CostModel& model, cons
     for (const CellIndex& o : footprint_.bin(b))
       footprint_deltas_.back().push_back(std::ptrdiff_t(o.iy) * map.geometry().nx() + o.ix);
   }
+  near_lethal_ = LethalNeighbourhood(map.geometry().nx(), map.geometry().ny(), footprint_.reach());
   body_ = BodyCollisionChecker(v.footprint_length_m, v.footprint_width_m, map.geometry());
   auto [x, w] = gaussLegendre(params_.quadrature_order);
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -42,7 +43,9 @@ void EdgeEvaluator::onMapChanged(const std::map<std::string, CellRegion>& change
   occupancy_ =
       map_->hasFloatLayer(layers::kOccupancy) ? &map_->floatLayer(layers::kOccupancy) : nullptr;
   auto it = changed.find(kLethalLayer);
-  if (occupancy_ && it != changed.end()) body_.updateObstacles(*occupancy_, it->second);
+  if (it == changed.end()) return;
+  if (lethal_) near_lethal_.update(*lethal_, it->second);
+  if (occupancy_) body_.updateObstacles(*occupancy_, it->second);
 }
 
 double EdgeEvaluator::rasterIntegrand(CellIndex c) const {
@@ -81,9 +84,10 @@ bool EdgeEvaluator::footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluat
   if (centre.ix < r || centre.iy < r || centre.ix >= g.nx() - r || centre.iy >= g.ny() - r)
     return reject("map", "the vehicle footprint leaves the map", centre);
   if (!lethal_) return true;
+  const std::ptrdiff_t base = std::ptrdiff_t(g.linearIndex(centre));
+  if (near_lethal_.noneNear(std::size_t(base))) return true;
   // Hot loop: one load per footprint cell through precomputed linear offsets.
   const int b = footprint_.binOf(p.yaw);
-  const std::ptrdiff_t base = std::ptrdiff_t(g.linearIndex(centre));
   const float* lethal = lethal_->data().data();
   const float* occupied = occupancy_ ? occupancy_->data().data() : nullptr;
   bool near_obstacle = false;

@@ -7,6 +7,7 @@
 
 #include "tp/cost/body_collision.hpp"
 #include "tp/cost/cost_model.hpp"
+#include "tp/cost/lethal_neighbourhood.hpp"
 #include "tp/cost/vehicle_footprint.hpp"
 #include "tp/geometry/arc_motion.hpp"
 #include "tp/plugins/primitive_set.hpp"
@@ -80,6 +81,7 @@ class EdgeEvaluator {
   const FloatLayer* lethal_ = nullptr;
   const FloatLayer* occupancy_ = nullptr;
   FootprintTable footprint_;
+  LethalNeighbourhood near_lethal_;                            // the footprint check's fast path
   std::vector<std::vector<std::ptrdiff_t>> footprint_deltas_;  // per bin: dy * nx + dx
   BodyCollisionChecker body_;
   std::vector<double> gl_nodes_, gl_weights_;  // on [0, 1]
