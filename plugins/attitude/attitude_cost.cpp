@@ -38,7 +38,7 @@ void AttitudeCost::bindMap(const TerrainMap& map) {
   elevation_ = &map.floatLayer(layers::kElevation);
 }
 
-PoseTermResult AttitudeCost::evaluatePose(const TerrainMap& map, const Pose2& pose) const {
+PoseTermResult AttitudeCost::evaluatePose(const TerrainMap& map, const OrientedPose& pose) const {
   const FloatLayer& h = &map == bound_map_ ? *elevation_ : map.floatLayer(layers::kElevation);
   const attitude::Attitude tangent =
       attitude::settledAttitudeTangents(h, map.geometry(), pose, half_wheelbase_, half_track_);

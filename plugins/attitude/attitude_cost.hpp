@@ -20,7 +20,7 @@ class AttitudeCost final : public CostTerm {
   void update(TerrainMap&, const CellRegion&) override {}
   bool isPoseTerm() const override { return true; }
   void bindMap(const TerrainMap& map) override;
-  PoseTermResult evaluatePose(const TerrainMap& map, const Pose2& pose) const override;
+  PoseTermResult evaluatePose(const TerrainMap& map, const OrientedPose& pose) const override;
 
  private:
   double half_wheelbase_ = 0.0;

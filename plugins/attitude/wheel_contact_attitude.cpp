@@ -18,9 +18,11 @@ double interiorBilinear(const FloatLayer& h, double u, double v) {
 
 }  // namespace
 
-Attitude settledAttitudeTangents(const FloatLayer& h, const GridGeometry& g, const Pose2& p,
-                                 double half_wheelbase, double half_track) {
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+Attitude settledAttitudeTangents(const FloatLayer& h, const GridGeometry& g,
+                                 const OrientedPose& oriented, double half_wheelbase,
+                                 double half_track) {
+  const Pose2& p = oriented.pose;
+  const double c = oriented.cos_yaw, s = oriented.sin_yaw;
   const double inv = g.inverseResolution();
   const double cu = (p.x - g.origin().x()) * inv - 0.5, cv = (p.y - g.origin().y()) * inv - 0.5;
   const double reach = (half_wheelbase + half_track) * inv;  // contacts are within this
@@ -43,7 +45,7 @@ Attitude settledAttitudeTangents(const FloatLayer& h, const GridGeometry& g, con
   return {std::abs(s_u), std::abs(s_v) / std::sqrt(1.0 + s_u * s_u)};
 }
 
-Attitude settledAttitude(const FloatLayer& h, const GridGeometry& g, const Pose2& p,
+Attitude settledAttitude(const FloatLayer& h, const GridGeometry& g, const OrientedPose& p,
                          double half_wheelbase, double half_track) {
   const Attitude t = settledAttitudeTangents(h, g, p, half_wheelbase, half_track);
   return {std::atan(t.pitch), std::atan(t.roll)};

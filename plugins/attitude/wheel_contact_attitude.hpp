@@ -14,11 +14,12 @@ struct Attitude {
 };
 
 Attitude settledAttitude(const FloatLayer& elevation, const GridGeometry& geometry,
-                         const Pose2& pose, double half_wheelbase, double half_track);
+                         const OrientedPose& pose, double half_wheelbase, double half_track);
 
 // The same as tangents: tan|pitch| = |s_u| and tan|roll| = |s_v| / sqrt(1 + s_u^2), so that a
 // caller comparing with limits needs no atan on the common, unpenalised path.
 Attitude settledAttitudeTangents(const FloatLayer& elevation, const GridGeometry& geometry,
-                                 const Pose2& pose, double half_wheelbase, double half_track);
+                                 const OrientedPose& pose, double half_wheelbase,
+                                 double half_track);
 
 }  // namespace tp::attitude

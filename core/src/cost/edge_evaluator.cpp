@@ -57,7 +57,7 @@ double EdgeEvaluator::rasterIntegrand(CellIndex c) const {
   return v;
 }
 
-double EdgeEvaluator::poseIntegrand(const Pose2& p, EdgeEvaluation& out, double s) const {
+double EdgeEvaluator::poseIntegrand(const OrientedPose& p, EdgeEvaluation& out, double s) const {
   double v = 0.0;
   for (const PoseTerm& t : pose_terms_) {
     const PoseTermResult r = t.term->evaluatePose(*map_, p);
@@ -150,13 +150,19 @@ void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment&
 void EdgeEvaluator::integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,
                                        EdgeEvaluation& out) const {
   // Pose terms kink where a wheel contact crosses a cell, not where the centre does, so they get
-  // their own partition: pieces of at most one cell, m-point Gauss-Legendre on each.
+  // their own partition: pieces of at most one cell, m-point Gauss-Legendre on each. Node k of
+  // every piece lies on an evenly spaced sequence, so each sequence is stepped by rotation; the
+  // nodes are still visited in order of s, so a rejection names the first lethal pose.
   const int pieces = std::max(1, int(std::ceil(len * map_->geometry().inverseResolution())));
   const double h = len / pieces;
+  thread_local std::vector<ArcStepper> steps;
+  steps.clear();
+  for (double node : gl_nodes_)
+    steps.emplace_back(arc.start(), arc.curvature(), sign * h * node, sign * h);
   for (int i = 0; i < pieces && out.admissible; ++i)
-    for (std::size_t k = 0; k < gl_nodes_.size(); ++k) {
+    for (std::size_t k = 0; k < steps.size(); ++k, steps[k - 1].next()) {
       const double t = h * (i + gl_nodes_[k]);
-      out.cost += h * gl_weights_[k] * poseIntegrand(arc.at(sign * t), out, s0 + t);
+      out.cost += h * gl_weights_[k] * poseIntegrand(steps[k].pose(), out, s0 + t);
     }
 }
 

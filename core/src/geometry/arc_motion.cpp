@@ -27,4 +27,38 @@ Pose2 ArcMotion::at(double u) const {
           start_.y - (std::cos(theta) - cos0_) / kappa_, theta};
 }
 
+ArcStepper::ArcStepper(const Pose2& start, double kappa, double u0, double du)
+    : start_(start),
+      kappa_(kappa),
+      sin0_(std::sin(start.yaw)),
+      cos0_(std::cos(start.yaw)),
+      u_(u0),
+      du_(du),
+      cos_(std::cos(start.yaw + kappa * u0)),
+      sin_(std::sin(start.yaw + kappa * u0)),
+      step_cos_(std::cos(kappa * du)),
+      step_sin_(std::sin(kappa * du)),
+      straight_(kappa == 0.0) {}
+
+OrientedPose ArcStepper::pose() const {
+  const double dtheta = kappa_ * u_;
+  // The same small-turn switch as advanceAlongArc: (sin - sin0) / kappa cancels below it.
+  if (straight_ || std::abs(dtheta) < 1e-9) {
+    const Pose2 p = advanceAlongArc(start_, kappa_, u_);
+    return {p, cos_, sin_};
+  }
+  return {
+      {start_.x + (sin_ - sin0_) / kappa_, start_.y - (cos_ - cos0_) / kappa_, start_.yaw + dtheta},
+      cos_,
+      sin_};
+}
+
+void ArcStepper::next() {
+  u_ += du_;
+  if (straight_) return;
+  const double c = cos_ * step_cos_ - sin_ * step_sin_;
+  sin_ = sin_ * step_cos_ + cos_ * step_sin_;
+  cos_ = c;
+}
+
 }  // namespace tp

@@ -9,6 +9,7 @@ namespace {
 using test::configErrors;
 using test::TempDir;
 using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 
 std::string valid() {
   return std::string("vehicle: {include: vehicles/test.yaml}\n") + test::kSmallMap +
@@ -100,9 +101,11 @@ TEST(PipelineConfig, UnknownPluginTypeListsTheKnownOnes) {
 
 TEST(PipelineConfig, UnknownGlobalPlannerListsTheKnownPlanners) {
   TempDir dir;
-  EXPECT_THAT(configErrors(dir, valid() + "global_planner: {type: vd_rrt_str}\n"),
-              HasSubstr("unknown global_planner type 'vd_rrt_str' (known global_planner types: "
-                        "vd_rrt_star); did you mean 'vd_rrt_star'?"));
+  // The list grows with the plugins built; what matters is that it is there and names ours.
+  EXPECT_THAT(
+      configErrors(dir, valid() + "global_planner: {type: vd_rrt_str}\n"),
+      MatchesRegex(".*unknown global_planner type 'vd_rrt_str' \\(known global_planner "
+                   "types: [a-z_, ]*vd_rrt_star[a-z_, ]*\\); did you mean 'vd_rrt_star'\\?.*"));
 }
 
 TEST(PipelineConfig, UnknownMapSourceTypeListsTheKnownOnes) {

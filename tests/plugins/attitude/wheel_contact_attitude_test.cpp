@@ -48,7 +48,7 @@ TEST(WheelContactAttitude, TheNaiveRollIsWrongWhenPitched) {
   // Heading +x on h = x + 0.5 y: pitched and rolled at once.
   const TerrainMap m = plane(1.0, 0.5);
   const auto att = attitude::settledAttitude(m.floatLayer(layers::kElevation), m.geometry(),
-                                             {16, 16, 0}, 0.2, 0.2);
+                                             Pose2{16, 16, 0}, 0.2, 0.2);
   const double naive = std::atan(0.5);  // atan((h_left - h_right) / T)
   EXPECT_NEAR(att.roll, std::atan(0.5 / std::sqrt(2.0)), 1e-12);
   EXPECT_GT(std::abs(att.roll - naive), 0.05);
@@ -67,13 +67,13 @@ TEST(AttitudeCost, PenaltyAndLethalLimitsFromTheVehicle) {
   term->configure(c);
   ASSERT_TRUE(term->isPoseTerm());
   // Climbing straight up a slope of atan(0.25) = 0.245 rad: below alpha_max = 0.3 -> free.
-  EXPECT_EQ(term->evaluatePose(plane(0.25, 0.0), {16, 16, 0}).cost, 0.0);
+  EXPECT_EQ(term->evaluatePose(plane(0.25, 0.0), Pose2{16, 16, 0}).cost, 0.0);
   // atan(0.4375) = 0.4124 rad: penalised (0.4124 - 0.3) / 0.3, not lethal.
-  const auto mid = term->evaluatePose(plane(0.4375, 0.0), {16, 16, 0});
+  const auto mid = term->evaluatePose(plane(0.4375, 0.0), Pose2{16, 16, 0});
   EXPECT_NEAR(mid.cost, (std::atan(0.4375) - 0.3) / 0.3, 1e-9);
   EXPECT_FALSE(mid.lethal);
   // Across the same slope: roll 0.4124 > roll limit 0.4 -> lethal, with the reason.
-  const auto side = term->evaluatePose(plane(0.4375, 0.0), {16, 16, M_PI / 2});
+  const auto side = term->evaluatePose(plane(0.4375, 0.0), Pose2{16, 16, M_PI / 2});
   EXPECT_TRUE(side.lethal);
   EXPECT_NE(side.reason.find("roll"), std::string::npos);
 }

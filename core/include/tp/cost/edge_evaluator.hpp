@@ -65,7 +65,7 @@ class EdgeEvaluator {
     double weight;
   };
   double rasterIntegrand(CellIndex c) const;
-  double poseIntegrand(const Pose2& p, EdgeEvaluation& out, double s) const;
+  double poseIntegrand(const OrientedPose& p, EdgeEvaluation& out, double s) const;
   void integrateSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
                         EdgeEvaluation& out) const;
   void integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 namespace tp {
@@ -12,6 +13,18 @@ struct Pose2 {
   double yaw = 0.0;
 
   Eigen::Vector2d position() const { return {x, y}; }
+};
+
+// A pose with the cosine and sine of its heading. Pose terms run at every quadrature node of
+// every edge, and the edge evaluator steps along arcs by rotation, so it has them already.
+struct OrientedPose {
+  Pose2 pose;
+  double cos_yaw = 1.0;
+  double sin_yaw = 0.0;
+
+  OrientedPose(const Pose2& p)  // NOLINT(google-explicit-constructor): any pose will do
+      : pose(p), cos_yaw(std::cos(p.yaw)), sin_yaw(std::sin(p.yaw)) {}
+  OrientedPose(const Pose2& p, double c, double s) : pose(p), cos_yaw(c), sin_yaw(s) {}
 };
 
 // A pose along a path with the arc length and signed curvature at that point; `reverse` marks

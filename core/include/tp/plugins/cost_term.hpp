@@ -52,7 +52,8 @@ class CostTerm {
   // may keep references to the layers it reads (a per-pose layer lookup by name would dominate
   // its cost). The map outlives the binding until the next bindMap().
   virtual void bindMap(const TerrainMap& /*map*/) {}
-  virtual PoseTermResult evaluatePose(const TerrainMap& /*map*/, const Pose2& /*pose*/) const {
+  virtual PoseTermResult evaluatePose(const TerrainMap& /*map*/,
+                                      const OrientedPose& /*pose*/) const {
     return {};
   }
 };
