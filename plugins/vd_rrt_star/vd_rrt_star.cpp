@@ -17,9 +17,15 @@ ParamSchema VdRrtStar::schema() {
       numberParam("gamma_m", 0.0, "m", 0.0, 1e6,
                   "rewiring constant gamma of r(n) = gamma sqrt(log n / n); 0 = from the map area"),
       numberParam("max_edge_m", 5.0, "m", 0.1, 1e4, "samples farther than this are pulled closer"),
-      integerParam("max_neighbours", 30, 1, 1000, "near nodes considered per sample"),
+      integerParam("max_neighbours", 100, 1, 1000, "near nodes considered per sample"),
       boolParam("snap_to_lattice", true, "nodes are lattice states of the primitive set"),
       integerParam("max_iterations", 0, 0, 1e12, "iteration budget; 0 = only the time budget"),
+      boolParam("informed", true,
+                "after the first solution, sample only where a better path can pass (the "
+                "ellipse |s x| + |x g| <= best J, since J >= length)"),
+      numberParam("tree_heading_fraction", 0.5, "1", 0.0, 1.0,
+                  "share of samples whose heading points away from their nearest node (the "
+                  "rest are uniform)"),
   };
 }
 
@@ -32,6 +38,8 @@ void VdRrtStar::configure(const PlannerContext& c) {
   max_neighbours_ = std::size_t(c.params.integer("max_neighbours"));
   snap_ = c.params.boolean("snap_to_lattice");
   max_iterations_ = std::uint64_t(c.params.integer("max_iterations"));
+  informed_ = c.params.boolean("informed");
+  tree_heading_ = c.params.number("tree_heading_fraction");
   const Eigen::Vector2d size = c.map->geometry().size();
   // RRT*'s bound for d = 2: gamma > 2 (1 + 1/d)^(1/d) (area / zeta_d)^(1/d), zeta_2 = pi.
   gamma_ = c.params.number("gamma_m");
@@ -60,13 +68,50 @@ struct VdRrtStar::Search {
   double best = INFINITY;
 };
 
-Pose2 VdRrtStar::sample(const Pose2& goal) {
+Pose2 VdRrtStar::sample(const Pose2& start, const Pose2& goal, double best) {
   if (uniform() < goal_bias_) return goal;
-  const CellIndex c = sampler_.draw(uniform(), uniform(), uniform(), uniform());
   const GridGeometry& g = context_.map->geometry();
+  if (informed_ && std::isfinite(best))
+    if (auto p = sampleInformed(start, goal, best)) return {p->x(), p->y(), 0.0};
+  const CellIndex c = sampler_.draw(uniform(), uniform(), uniform(), uniform());
   const Eigen::Vector2d p =
       g.origin() + Eigen::Vector2d(c.ix + uniform(), c.iy + uniform()) * g.resolution();
-  return {p.x(), p.y(), -M_PI + 2.0 * M_PI * uniform()};
+  return {p.x(), p.y(), 0.0};
+}
+
+// Uniform in the ellipse with foci start and goal and major axis `best`, then kept with
+// probability 1 / (1 + c_total) (<= 1): the roulette distribution restricted to where a path
+// shorter than `best` can pass. Gives up (nullopt) if the ellipse is mostly off the map or
+// lethal, and the caller falls back to the whole map.
+std::optional<Eigen::Vector2d> VdRrtStar::sampleInformed(const Pose2& start, const Pose2& goal,
+                                                         double best) {
+  const double d = std::hypot(goal.x - start.x, goal.y - start.y);
+  if (best <= d) return std::nullopt;
+  const double a = 0.5 * best, b = 0.5 * std::sqrt(best * best - d * d);
+  const double cx = 0.5 * (start.x + goal.x), cy = 0.5 * (start.y + goal.y);
+  const double ux = d > 0 ? (goal.x - start.x) / d : 1.0, uy = d > 0 ? (goal.y - start.y) / d : 0.0;
+  const GridGeometry& g = context_.map->geometry();
+  const FloatLayer& cost = context_.map->floatLayer(layers::kCTotal);
+  const FloatLayer& lethal = context_.map->floatLayer(kLethalLayer);
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    const double r = std::sqrt(uniform()), phi = 2.0 * M_PI * uniform();
+    const double ex = a * r * std::cos(phi), ey = b * r * std::sin(phi);
+    const Eigen::Vector2d p(cx + ux * ex - uy * ey, cy + uy * ex + ux * ey);
+    const auto cell = g.cellAt(p);
+    const double keep = uniform();
+    if (!cell || !(lethal[*cell] < 0.5f)) continue;
+    const float c = cost[*cell];
+    if (std::isfinite(c) && keep < 1.0 / (1.0 + std::max(0.0f, c))) return p;
+  }
+  return std::nullopt;
+}
+
+// The sample's heading: uniform, or (with probability tree_heading_fraction) the direction
+// from its nearest node, which makes forward-only steering from that node short.
+double VdRrtStar::sampleHeading(const Pose2& from, const Pose2& q) {
+  if (uniform() < tree_heading_ && (q.x != from.x || q.y != from.y))
+    return std::atan2(q.y - from.y, q.x - from.x);
+  return -M_PI + 2.0 * M_PI * uniform();
 }
 
 std::optional<PlanStatus> VdRrtStar::checkEndpoints(const PlanRequest& r) const {
@@ -132,9 +177,11 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
   for (; !budget.cancelled() && !budget.timeUp() && !(max_iterations_ && it >= max_iterations_) &&
          !budget.iterationsUp(it);
        ++it) {
-    Pose2 q = sample(request.goal);
-    const bool to_goal = q.x == request.goal.x && q.y == request.goal.y;
+    Pose2 q = sample(request.start, request.goal, s.best);
+    const bool to_goal =
+        q.x == request.goal.x && q.y == request.goal.y && q.yaw == request.goal.yaw;
     const std::size_t near = s.tree.nearest(q, 1).front();
+    if (!to_goal) q.yaw = sampleHeading(s.tree[near].pose, q);
     const double d = euclid(s.tree[near].pose, q);
     if (!to_goal && d > max_edge_) {
       const double f = max_edge_ / d;

@@ -25,7 +25,9 @@ class VdRrtStar final : public GlobalPlanner {
  private:
   struct Search;  // the state of one plan() call
   std::optional<PlanStatus> checkEndpoints(const PlanRequest& request) const;
-  Pose2 sample(const Pose2& goal);
+  Pose2 sample(const Pose2& start, const Pose2& goal, double best);
+  std::optional<Eigen::Vector2d> sampleInformed(const Pose2& start, const Pose2& goal, double best);
+  double sampleHeading(const Pose2& from, const Pose2& q);
   double radius(std::size_t n) const;
   double uniform();
 
@@ -33,9 +35,11 @@ class VdRrtStar final : public GlobalPlanner {
   double goal_bias_ = 0.05;
   double gamma_ = 0.0;
   double max_edge_ = 5.0;
-  std::size_t max_neighbours_ = 30;
+  std::size_t max_neighbours_ = 100;
   bool snap_ = true;
   std::uint64_t max_iterations_ = 0;
+  bool informed_ = true;
+  double tree_heading_ = 0.5;
   std::mt19937_64 rng_;
   rrt::TerrainSampler sampler_;
 };

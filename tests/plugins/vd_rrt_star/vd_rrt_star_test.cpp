@@ -92,7 +92,7 @@ TEST(VdRrtStar, FindsAnAdmissibleCurvatureFeasiblePath) {
 // lattice path, which can be a few percent longer (test below).
 TEST(VdRrtStar, AnytimeCostNeverIncreasesAndApproachesTheDubinsDistance) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config(", snap_to_lattice: false, max_iterations: 20000"));
+  AssembledPipeline p = assemble(dir, config(", snap_to_lattice: false, max_iterations: 10000"));
   auto req = request({3, 3, 0}, {25, 24, 1.5}, 60.0);
   std::vector<double> costs;
   req.on_improvement = [&](double, double c) { costs.push_back(c); };
@@ -101,9 +101,7 @@ TEST(VdRrtStar, AnytimeCostNeverIncreasesAndApproachesTheDubinsDistance) {
   for (std::size_t i = 1; i < costs.size(); ++i) EXPECT_LE(costs[i], costs[i - 1]);
   const double dubins = p.primitives->distance({3, 3, 0}, {25, 24, 1.5});
   EXPECT_GE(r.cost, dubins - 1e-9);  // J >= length >= the shortest curvature-bounded path
-  // Issue 5 asks for 2%; after 20 000 iterations this implementation is about 6% above (near
-  // sets in (x, y) only, random headings): closing that gap is open work (docs/status.md).
-  EXPECT_LE(r.cost, 1.08 * dubins) << "after " << r.stats.at("iterations") << " iterations";
+  EXPECT_LE(r.cost, 1.02 * dubins) << "after " << r.stats.at("iterations") << " iterations";
   ASSERT_GE(costs.size(), 2u);
   EXPECT_LT(costs.back(), costs.front());
 }
