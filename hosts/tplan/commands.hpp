@@ -17,5 +17,6 @@ Action addRunCommand(CLI::App& app);
 Action addSteerCommand(CLI::App& app);
 Action addPrimitivesCommand(CLI::App& app);
 Action addCostmapCommand(CLI::App& app);
+Action addPlanCommand(CLI::App& app);
 
 }  // namespace tp::cli

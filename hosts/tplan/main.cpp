@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       {"steer", addSteerCommand(app)},
       {"primitives", addPrimitivesCommand(app)},
       {"costmap", addCostmapCommand(app)},
+      {"plan", addPlanCommand(app)},
   };
   try {
     app.parse(argc, argv);

@@ -3,9 +3,9 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "commands.hpp"
+#include "pose_option.hpp"
 #include "tp/config/pipeline_config.hpp"
 #include "tp/motion/configured_primitive_set.hpp"
 #include "tp/motion/primitive_sampler.hpp"
@@ -18,20 +18,6 @@ using json = nlohmann::ordered_json;
 
 // Poses of --json are at most this far apart (m).
 constexpr double kPoseStep = 0.05;
-
-// "X,Y,YAW" in m, m, rad.
-Pose2 parsePose(const std::string& text, const char* option) {
-  std::stringstream in(text);
-  double v[3];
-  char comma1 = 0, comma2 = 0;
-  in >> v[0] >> comma1 >> v[1] >> comma2 >> v[2];
-  const bool ok = in && comma1 == ',' && comma2 == ',' && (in >> std::ws).eof() &&
-                  std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-  if (!ok)
-    throw InputError(std::string(option) + " '" + text +
-                     "': expected X,Y,YAW as three finite numbers (m, m, rad), e.g. 1.5,-2,0.785");
-  return {v[0], v[1], v[2]};
-}
 
 json segmentsJson(const Primitive& p) {
   json segs = json::array();
@@ -107,7 +93,7 @@ Action addSteerCommand(CLI::App& app) {
   cmd->add_option("--to", o->to, "Goal state X,Y,YAW (m, m, rad)")->required();
   cmd->add_flag("--json", o->json, "Print JSON: word, segments, poses every <= 0.05 m");
   return [o] {
-    const Pose2 from = parsePose(o->from, "--from"), to = parsePose(o->to, "--to");
+    const Pose2 from = parsePoseOption(o->from, "--from"), to = parsePoseOption(o->to, "--to");
     PluginRegistry registry;
     registry.addDefaultDirectories();
     const PipelineConfig config = loadPipelineConfig(o->config, registry);

@@ -1,0 +1,23 @@
+#include "pose_option.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "tp/diagnostics.hpp"
+
+namespace tp::cli {
+
+Pose2 parsePoseOption(const std::string& text, const char* option) {
+  std::stringstream in(text);
+  double v[3];
+  char comma1 = 0, comma2 = 0;
+  in >> v[0] >> comma1 >> v[1] >> comma2 >> v[2];
+  const bool ok = in && comma1 == ',' && comma2 == ',' && (in >> std::ws).eof() &&
+                  std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+  if (!ok)
+    throw InputError(std::string(option) + " '" + text +
+                     "': expected X,Y,YAW as three finite numbers (m, m, rad), e.g. 1.5,-2,0.785");
+  return {v[0], v[1], v[2]};
+}
+
+}  // namespace tp::cli
