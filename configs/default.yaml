@@ -23,5 +23,12 @@ cost_terms:                 # J(e) = integral of 1 + sum(weight * term) ds (SPEC
   - type: attitude
     weight: 1.0
     penalty_start: 0.6        # alpha_max = 0.6 pitch_limit, beta_max = 0.6 roll_limit
-start: [6.0, 8.0, 0.7854]
-goal: [70.0, 62.0, 0.7854]  # 83.7 m from the start: the paper's 75-100 m query
+start: [37.0, 5.0, 1.2220]
+goal: [69.0, 93.0, 1.2220]  # 93.6 m from the start: the paper's 75-100 m query
+primitives:                 # exact steering and the 0.5 m x 16-heading lattice (SPEC §4)
+  type: dubins
+  lattice_resolution_m: 0.5
+  heading_bins: 16
+global_planner:             # the paper's Algorithm 1; `tplan plan configs/default.yaml` runs it
+  type: vd_rrt_star
+  max_iterations: 40000     # an iteration budget keeps the result bit-for-bit repeatable
