@@ -1,0 +1,6 @@
+add_library(tp_dstar_lite_grid8_engine STATIC grid8_graph.cpp)
+target_include_directories(tp_dstar_lite_grid8_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tp_dstar_lite_grid8_engine PUBLIC tp_core)
+tp_add_plugin(dstar_lite_grid8 grid8_dstar_lite.cpp)
+target_link_libraries(tp_plugin_dstar_lite_grid8 PRIVATE tp_dstar_lite_grid8_engine)
+tp_plugin_test_library(tp_dstar_lite_grid8_engine)

@@ -1,0 +1,105 @@
+#include "lattice_search_graph.hpp"
+
+#include <algorithm>
+
+namespace tp::dstar {
+
+LatticeSearchGraph::LatticeSearchGraph(const StateLattice& lattice, search::LatticeEdgeCost cost,
+                                       SearchWindow window, double heuristic_scale)
+    : lattice_(&lattice),
+      prims_(lattice.primitives().data()),
+      cost_fn_(std::move(cost)),
+      window_(window),
+      heuristic_per_cell_(heuristic_scale * lattice.resolution()) {
+  const int headings = lattice.headings().size();
+  out_slot_.assign(lattice.primitives().size(), -1);
+  for (int h = 0; h < headings; ++h) {
+    const auto& out = lattice.departing(h);
+    const auto& in = lattice.arriving(h);
+    max_out_ = std::max(max_out_, int(out.size()));
+    max_in_ = std::max(max_in_, int(in.size()));
+    for (int k = 0; k < int(out.size()); ++k) out_slot_[index(*out[k])] = k;
+  }
+}
+
+std::uint64_t LatticeSearchGraph::pack(const LatticeState& s) const {
+  // 28 bits per coordinate (+-134 million cells) and 8 for the heading.
+  return (std::uint64_t(std::uint32_t(s.ix) & 0xFFFFFFFu) << 36) |
+         (std::uint64_t(std::uint32_t(s.iy) & 0xFFFFFFFu) << 8) | std::uint64_t(s.heading & 0xFF);
+}
+
+bool LatticeSearchGraph::contains(const LatticeState& s) const {
+  const double r = lattice_->resolution();
+  return s.heading >= 0 && s.heading < lattice_->headings().size() &&
+         window_.contains(s.ix * r, s.iy * r);
+}
+
+std::optional<LatticeSearchGraph::Vertex> LatticeSearchGraph::find(const LatticeState& s) const {
+  auto it = ids_.find(pack(s));
+  if (it == ids_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<LatticeSearchGraph::Vertex> LatticeSearchGraph::vertex(const LatticeState& s) {
+  if (!contains(s)) return std::nullopt;
+  auto [it, added] = ids_.emplace(pack(s), Vertex(states_.size()));
+  if (added) {
+    states_.push_back(s);
+    cost_.resize(cost_.size() + max_out_, std::numeric_limits<double>::quiet_NaN());
+    succ_.resize(succ_.size() + max_out_, kUnknown);
+    pred_.resize(pred_.size() + max_in_, kUnknown);
+  }
+  return it->second;
+}
+
+LatticeSearchGraph::Vertex LatticeSearchGraph::successorId(Vertex u, int slot) {
+  const std::size_t at = std::size_t(u) * max_out_ + slot;
+  if (succ_[at] != kUnknown) return succ_[at];
+  const LatticeState s = states_[u];
+  const LatticePrimitive& p = *lattice_->departing(s.heading)[slot];
+  const auto v = vertex({s.ix + p.dx, s.iy + p.dy, p.end_heading});
+  succ_[at] = v ? *v : kOutside;  // vertex() may have grown the arrays: index afresh
+  return succ_[at];
+}
+
+LatticeSearchGraph::Vertex LatticeSearchGraph::predecessorId(Vertex v, int slot) {
+  const std::size_t at = std::size_t(v) * max_in_ + slot;
+  if (pred_[at] != kUnknown) return pred_[at];
+  const LatticeState s = states_[v];
+  const LatticePrimitive& p = *lattice_->arriving(s.heading)[slot];
+  const auto u = vertex({s.ix - p.dx, s.iy - p.dy, p.start_heading});
+  pred_[at] = u ? *u : kOutside;
+  return pred_[at];
+}
+
+double LatticeSearchGraph::edgeCost(Vertex u, int slot) {
+  const std::size_t at = std::size_t(u) * max_out_ + slot;
+  if (std::isnan(cost_[at])) {
+    const double c = cost_fn_(states_[u], *lattice_->departing(states_[u].heading)[slot]);
+    ++evaluations_;
+    cost_[at] = std::isnan(c) ? kInf : c;
+  }
+  return cost_[at];
+}
+
+double LatticeSearchGraph::heuristic(Vertex a, Vertex b) const {
+  return heuristic_per_cell_ *
+         std::hypot(double(states_[a].ix - states_[b].ix), double(states_[a].iy - states_[b].iy));
+}
+
+const LatticePrimitive* LatticeSearchGraph::primitiveBetween(Vertex u, Vertex v) const {
+  const auto& out = lattice_->departing(states_[u].heading);
+  const LatticePrimitive* best = nullptr;
+  double best_cost = kInf;
+  for (int k = 0; k < int(out.size()); ++k) {
+    const std::size_t at = std::size_t(u) * max_out_ + k;
+    if (succ_[at] == v && cost_[at] < best_cost) best_cost = cost_[at], best = out[k];
+  }
+  return best;
+}
+
+double LatticeSearchGraph::cachedCost(Vertex u, const LatticePrimitive& p) const {
+  return cost_[std::size_t(u) * max_out_ + out_slot_[index(p)]];
+}
+
+}  // namespace tp::dstar

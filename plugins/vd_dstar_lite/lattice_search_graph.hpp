@@ -1,0 +1,126 @@
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "tp/motion/state_lattice.hpp"
+#include "tp/search/lattice_oracle.hpp"
+
+namespace tp::dstar {
+
+// The disc of lattice positions a search may use (the repair window): memory stays bounded.
+struct SearchWindow {
+  double x = 0.0, y = 0.0;  // centre, m
+  double radius = 30.0;     // m
+
+  bool contains(double px, double py) const {
+    return (px - x) * (px - x) + (py - y) * (py - y) <= radius * radius;
+  }
+};
+
+// The state lattice inside a window as the graph D* Lite searches (tp/search/dstar_lite.hpp):
+// states are hashed on packed (ix, iy, heading) into dense ids on first sight; successors and
+// predecessors come from the lattice (the configured primitive set); edge costs J(e) are
+// evaluated once and cached until refresh() re-prices them. Each vertex also caches the ids of
+// its neighbours, so an expansion hashes nothing once its neighbourhood is known.
+class LatticeSearchGraph {
+ public:
+  using Vertex = std::uint32_t;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  // heuristic_scale: a lower bound of the cost per metre (1 for J, whose integrand is >= 1).
+  LatticeSearchGraph(const StateLattice& lattice, search::LatticeEdgeCost cost, SearchWindow window,
+                     double heuristic_scale = 1.0);
+
+  std::size_t vertexCount() const { return states_.size(); }
+  const LatticeState& state(Vertex v) const { return states_[v]; }
+  const StateLattice& lattice() const { return *lattice_; }
+  const SearchWindow& window() const { return window_; }
+  bool contains(const LatticeState& s) const;
+  // The id of s, made on first sight; nullopt outside the window.
+  std::optional<Vertex> vertex(const LatticeState& s);
+  std::optional<Vertex> find(const LatticeState& s) const;
+
+  template <class F>
+  void forEachSuccessor(Vertex u, F&& f);
+  template <class F>
+  void forEachPredecessor(Vertex v, F&& f);
+  double heuristic(Vertex a, Vertex b) const;
+
+  // Re-evaluates edge (state s, primitive p) if its cost is cached; on a change calls
+  // notify(u, v, c_old, c_new) after storing the new cost. Returns whether it was re-evaluated.
+  template <class Notify>
+  bool refresh(const LatticeState& s, const LatticePrimitive& p, Notify&& notify);
+
+  // The cheapest cached primitive from u to v (the path read-off), null if none.
+  const LatticePrimitive* primitiveBetween(Vertex u, Vertex v) const;
+  double cachedCost(Vertex u, const LatticePrimitive& p) const;
+  std::uint64_t evaluations() const { return evaluations_; }
+
+ private:
+  static constexpr Vertex kUnknown = std::numeric_limits<Vertex>::max();
+  static constexpr Vertex kOutside = kUnknown - 1;
+
+  std::uint64_t pack(const LatticeState& s) const;
+  std::size_t index(const LatticePrimitive& p) const { return std::size_t(&p - prims_); }
+  double edgeCost(Vertex u, int slot);
+  Vertex successorId(Vertex u, int slot);
+  Vertex predecessorId(Vertex v, int slot);
+
+  const StateLattice* lattice_;
+  const LatticePrimitive* prims_;
+  search::LatticeEdgeCost cost_fn_;
+  SearchWindow window_;
+  double heuristic_per_cell_;
+  int max_out_ = 0, max_in_ = 0;
+  std::vector<int> out_slot_;  // per primitive: its index among those departing its heading
+  std::unordered_map<std::uint64_t, Vertex> ids_;
+  std::vector<LatticeState> states_;
+  std::vector<double> cost_;  // vertex * max_out_ + slot; NaN = not evaluated yet
+  std::vector<Vertex> succ_;  // vertex * max_out_ + slot
+  std::vector<Vertex> pred_;  // vertex * max_in_ + slot
+  std::uint64_t evaluations_ = 0;
+};
+
+template <class F>
+void LatticeSearchGraph::forEachSuccessor(Vertex u, F&& f) {
+  const int n = int(lattice_->departing(states_[u].heading).size());
+  for (int k = 0; k < n; ++k) {
+    const Vertex v = successorId(u, k);
+    if (v == kOutside) continue;
+    f(v, edgeCost(u, k));
+  }
+}
+
+template <class F>
+void LatticeSearchGraph::forEachPredecessor(Vertex v, F&& f) {
+  const auto& arriving = lattice_->arriving(states_[v].heading);
+  for (int k = 0; k < int(arriving.size()); ++k) {
+    const Vertex u = predecessorId(v, k);
+    if (u == kOutside) continue;
+    const int slot = out_slot_[index(*arriving[k])];
+    succ_[std::size_t(u) * max_out_ + slot] = v;
+    f(u, edgeCost(u, slot));
+  }
+}
+
+template <class Notify>
+bool LatticeSearchGraph::refresh(const LatticeState& s, const LatticePrimitive& p,
+                                 Notify&& notify) {
+  const auto u = find(s);
+  if (!u) return false;
+  const std::size_t at = std::size_t(*u) * max_out_ + out_slot_[index(p)];
+  const double c_old = cost_[at];
+  if (std::isnan(c_old)) return false;  // never read: nothing depends on it
+  const double c_new = cost_fn_(s, p);
+  ++evaluations_;
+  cost_[at] = std::isnan(c_new) ? kInf : c_new;
+  if (cost_[at] != c_old) notify(*u, succ_[at], c_old, cost_[at]);
+  return true;
+}
+
+}  // namespace tp::dstar
