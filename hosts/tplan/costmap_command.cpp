@@ -125,8 +125,8 @@ std::vector<std::string> writeAll(const Options& o, const PipelineConfig& config
   timing["png_write"] = msSince(t);
   t = Clock::now();
   hosts::FusionFigure fig5;
-  fig5.soil_layer = fusedSoilLayer(c.cost_model);
-  fig5.formula = fusionFormula(c.cost_model);
+  fig5.soil_layer = fusedSoilLayer(*c.cost_model);
+  fig5.formula = fusionFormula(*c.cost_model);
   fig5.note = figureNote(o, config, map);
   hosts::writeFusionFigure(map, fig5, out.path("fig5_costs.png"));
   hosts::writeLogHeatMap(soilSurface(config), out.path("fig2_soil_surface.png"));
@@ -202,7 +202,7 @@ Action addCostmapCommand(CLI::App& app) {
     hosts::OutputDirectory out(o->out);  // before the work: an unwritable --out fails fast
     json timing = json::object();
     AssembledPipeline costed = assemble(*o, config, registry, timing);
-    for (const auto& t : costed.cost_model.terms())
+    for (const auto& t : costed.cost_model->terms())
       for (const auto& w : t.term->warnings())
         std::cerr << "warning: " << t.name << ": " << w << "\n";
     std::vector<std::string> files = writeAll(*o, config, costed, out, timing);

@@ -23,7 +23,7 @@ json summarize(const PipelineConfig& config, const AssembledPipeline& p) {
   for (const auto& name : p.map->layerNames())
     if (p.map->hasFloatLayer(name)) layers[name] = hosts::layerStats(p.map->floatLayer(name));
   json terms = json::array();
-  for (const auto& t : p.cost_model.terms())
+  for (const auto& t : p.cost_model->terms())
     terms.push_back({{"name", t.name}, {"weight", t.weight}});
   return {{"outcome", "success"},
           {"config", config.file.string()},
@@ -62,7 +62,7 @@ Action addRunCommand(CLI::App& app) {
     PipelineConfig config = loadPipelineConfig(o->config, registry);
     if (o->seed) config.seed = *o->seed;
     AssembledPipeline p = assemblePipeline(config, registry);
-    for (const auto& t : p.cost_model.terms())
+    for (const auto& t : p.cost_model->terms())
       for (const auto& w : t.term->warnings())
         std::cerr << "warning: " << t.name << ": " << w << "\n";
     const json summary = summarize(config, p);

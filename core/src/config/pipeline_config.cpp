@@ -25,8 +25,9 @@ const ParamSchema& topLevelSchema() {
 }
 
 // Sections that hold mappings or lists and are checked by their own code below.
-const std::set<std::string> kSections{
-    "vehicle", "map", "cost_model", "cost_terms", "primitives", "global_planner", "local_repairer"};
+const std::set<std::string> kSections{"vehicle",        "map",        "cost_model",
+                                      "cost_terms",     "primitives", "global_planner",
+                                      "local_repairer", "hybrid"};
 
 struct Loader {
   PluginRegistry& registry;
@@ -215,6 +216,11 @@ void Loader::readTopLevel(const YamlNode& root, const std::vector<YamlEntry>& to
                                         costModelSchema(), e->value.mark(), "cost_model", diags);
   else
     config.cost_model = ParamValues::defaultsOf(costModelSchema());
+  if (const YamlEntry* e = section(top, "hybrid"))
+    config.hybrid = validateSection(mappingEntries(e->value, "hybrid", diags), hybridSchema(),
+                                    e->value.mark(), "hybrid", diags);
+  else
+    config.hybrid = ParamValues::defaultsOf(hybridSchema());
   if (const YamlEntry* e = section(top, "cost_terms")) readCostTerms(*e);
   const std::pair<const char*, PluginKind> singles[] = {
       {"primitives", PluginKind::primitive_set},
@@ -239,6 +245,19 @@ const ParamSchema& costModelSchema() {
                   "c_total assumed for a cell whose cost is unknown (NaN); >= c_high forbids it"),
       integerParam("quadrature_order", 2, 1, 8,
                    "Gauss-Legendre points per sub-interval of J(e) (exact to degree 2m-1)"),
+  };
+  return s;
+}
+
+const ParamSchema& hybridSchema() {
+  static const ParamSchema s{
+      numberParam("epsilon", 0.02, "1", 0.0, 10.0,
+                  "repair when the remaining committed path's J rises by this fraction"),
+      numberParam("splice_ahead_m", 1.0, "m", 0.0, 100.0,
+                  "a detour leaves the committed path at the first lattice state this far ahead "
+                  "of the vehicle"),
+      numberParam("repair_time_s", 0.05, "s", 1e-4, 60.0, "time budget of one local repair"),
+      numberParam("reseed_time_s", 2.0, "s", 1e-3, 600.0, "time budget of a global re-seed"),
   };
   return s;
 }

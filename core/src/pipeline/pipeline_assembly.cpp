@@ -1,5 +1,7 @@
 #include "tp/pipeline/pipeline_assembly.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 
 #include "tp/pipeline/plugin_factory.hpp"
@@ -13,6 +15,7 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   };
   AssembledPipeline p;
+  p.vehicle = config.vehicle;
   const auto t_map = Clock::now();
   p.map = std::make_unique<TerrainMap>(buildMap(config.map, config.seed));
   p.timing_ms["map_build"] = ms(t_map);
@@ -25,12 +28,12 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   }
   const FusionParams fusion{config.cost_model.number("c_high"),
                             config.cost_model.number("unknown_cost")};
-  p.cost_model = CostModel(std::move(terms), *p.map, fusion);
+  p.cost_model = std::make_unique<CostModel>(std::move(terms), *p.map, fusion);
   const auto t_cost = Clock::now();
-  p.cost_model.updateAll(*p.map);
+  p.cost_model->updateAll(*p.map);
   p.timing_ms["cost_update"] = ms(t_cost);
   p.evaluator = std::make_unique<EdgeEvaluator>(
-      *p.map, p.cost_model, config.vehicle,
+      *p.map, *p.cost_model, config.vehicle,
       EdgeEvaluatorParams{int(config.cost_model.integer("quadrature_order"))});
   if (config.primitives)
     p.primitives = makeConfiguredPlugin<PrimitiveSet>(registry, *config.primitives,
@@ -52,10 +55,32 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   return p;
 }
 
-std::map<std::string, CellRegion> applyMapChanges(AssembledPipeline& p) {
-  auto changed = p.cost_model.update(*p.map);
+std::map<std::string, CellRegion> applyMapChanges(AssembledPipeline& p,
+                                                  std::map<std::string, double>* timing_ms) {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+  const auto t0 = Clock::now();
+  auto changed = p.cost_model->update(*p.map);
   p.evaluator->onMapChanged(changed);
+  const auto t1 = Clock::now();
+  const std::vector<CellRegion> regions = distinctRegions(changed);
+  if (!regions.empty()) {
+    if (p.global_planner) p.global_planner->onMapUpdate(regions);
+    if (p.local_repairer) p.local_repairer->onMapUpdate(regions);
+  }
+  if (timing_ms) {
+    (*timing_ms)["fusion"] = ms(t1 - t0);
+    (*timing_ms)["planner_update"] = ms(Clock::now() - t1);
+  }
   return changed;
+}
+
+std::vector<CellRegion> distinctRegions(const std::map<std::string, CellRegion>& changed) {
+  std::vector<CellRegion> out;
+  for (const auto& [layer, region] : changed)
+    if (!region.empty() && std::find(out.begin(), out.end(), region) == out.end())
+      out.push_back(region);
+  return out;
 }
 
 }  // namespace tp

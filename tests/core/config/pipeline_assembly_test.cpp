@@ -41,7 +41,7 @@ TEST(PipelineAssembly, BuildsTheMapAndRunsTheCostTerms) {
   registry.addDirectory(test::pluginDir());
   AssembledPipeline p = assemblePipeline(config, registry);
   EXPECT_EQ(p.map->geometry().nx(), 32);
-  p.cost_model.updateAll(*p.map);
+  p.cost_model->updateAll(*p.map);
   const auto& c = p.map->floatLayer("c_slope");
   for (float v : c.data()) {
     ASSERT_FALSE(std::isnan(v));

@@ -8,6 +8,7 @@ namespace {
 
 using test::configErrors;
 using test::TempDir;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
@@ -32,6 +33,17 @@ TEST(PipelineConfig, LoadsAValidConfig) {
   EXPECT_DOUBLE_EQ(c.goal->y, 12.0);
   EXPECT_EQ(c.map.type, "synthetic");
   EXPECT_EQ(c.cost_model.integer("quadrature_order"), 2);
+  EXPECT_EQ(c.hybrid.number("epsilon"), 0.02);  // SPEC §3's default when there is no section
+}
+
+TEST(PipelineConfig, TheHybridSectionIsValidatedLikeAnyOther) {
+  TempDir dir;
+  PipelineConfig c;
+  ASSERT_EQ(configErrors(dir, valid() + "hybrid: {epsilon: 0.05}\n", &c), "");
+  EXPECT_EQ(c.hybrid.number("epsilon"), 0.05);
+  EXPECT_THAT(configErrors(dir, valid() + "hybrid: {epsilon: -1, repair_ms: 3}\n"),
+              AllOf(HasSubstr("config.yaml:13:19: hybrid.epsilon: -1 is out of range"),
+                    HasSubstr("config.yaml:13:23: hybrid: unknown key 'repair_ms'")));
 }
 
 TEST(PipelineConfig, UnknownKeyIsReportedWithLineColumnAndSuggestion) {

@@ -36,6 +36,7 @@ struct PipelineConfig {
   ParamValues vehicle_params;
   MapSourceSpec map;
   ParamValues cost_model;  // c_high, unknown_cost, quadrature_order
+  ParamValues hybrid;      // the hybrid pipeline's triggers and budgets (hybridSchema)
   std::vector<PluginSlot> cost_terms;
   std::optional<PluginSlot> primitives;
   std::optional<PluginSlot> global_planner;
@@ -44,8 +45,9 @@ struct PipelineConfig {
   std::optional<Pose2> goal;
 };
 
-// The schema of the `cost_model:` section.
+// The schemas of the `cost_model:` and `hybrid:` sections.
 const ParamSchema& costModelSchema();
+const ParamSchema& hybridSchema();
 
 // Reads `file`, follows includes, adds the config's plugin_dirs to `registry`, and validates
 // every section and every plugin's parameters against the plugin's schema. Every problem of the

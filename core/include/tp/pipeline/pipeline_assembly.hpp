@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tp/config/pipeline_config.hpp"
 #include "tp/cost/cost_model.hpp"
@@ -18,8 +19,10 @@ namespace tp {
 // Everything a config wires together, made and configured. The plugin objects keep their
 // libraries loaded, so this may outlive the registry that made them.
 struct AssembledPipeline {
+  Vehicle vehicle;
   std::unique_ptr<TerrainMap> map;  // heap-held: planners keep a pointer to it
-  CostModel cost_model;
+  // Heap-held like the map: the evaluator and the planners point at it, and a pipeline is moved.
+  std::unique_ptr<CostModel> cost_model;
   std::unique_ptr<EdgeEvaluator> evaluator;  // prices and checks motion for every planner
   std::shared_ptr<PrimitiveSet> primitives;
   std::shared_ptr<GlobalPlanner> global_planner;
@@ -39,7 +42,15 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
                                    const MapEdit& edit_map = {});
 
 // After the host changed map layers (and marked them dirty): recomputes the costs that depend on
-// them, refreshes the evaluator, and returns what changed (for the repairer).
-std::map<std::string, CellRegion> applyMapChanges(AssembledPipeline& pipeline);
+// them, refreshes the evaluator, tells the global planner and the repairer (onMapUpdate with
+// the distinct changed regions, which include the inputs pose terms read), and returns what
+// changed per layer.
+// `timing_ms`, if given, receives "fusion" (cost model and evaluator) and "planner_update"
+// (the plugins' onMapUpdate) in ms.
+std::map<std::string, CellRegion> applyMapChanges(
+    AssembledPipeline& pipeline, std::map<std::string, double>* timing_ms = nullptr);
+
+// The distinct non-empty regions of a per-layer change set.
+std::vector<CellRegion> distinctRegions(const std::map<std::string, CellRegion>& changed);
 
 }  // namespace tp

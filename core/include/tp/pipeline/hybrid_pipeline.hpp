@@ -1,0 +1,88 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tp/params/param_schema.hpp"
+#include "tp/params/param_values.hpp"
+#include "tp/pipeline/pipeline_assembly.hpp"
+
+namespace tp {
+
+// The `hybrid:` section of a pipeline config (hybridSchema(); SPEC §5, defaults SPEC §3).
+struct HybridParams {
+  double epsilon = 0.02;        // repair when the remaining path's J rises by this fraction
+  double splice_ahead_m = 1.0;  // a detour starts at the first lattice state this far ahead
+  double repair_time_s = 0.05;  // budget of one repair
+  double reseed_time_s = 2.0;   // budget of a global re-seed
+  static HybridParams from(const ParamValues& values);
+};
+
+// A layer the host has rewritten, and where (the simulator's mapping, a LiDAR update).
+struct MapChange {
+  std::string layer;
+  CellRegion region;
+};
+
+enum class HybridAction { none, seeded, repaired, reseeded, stopped };
+const char* toString(HybridAction a);
+
+struct TickResult {
+  HybridAction action = HybridAction::none;
+  PlanStatus status = PlanStatus::success();  // why, when stopped
+  std::string trigger;                        // what fired a repair: "lethal", "cost", ...
+  bool path_changed = false;
+  // Wall time per module in ms (the paper's Table III): "fusion" (cost terms incl. Bekker and
+  // the fused raster), "trigger" (re-checking the committed path: collision checks and
+  // primitive integration), "repair" (D* Lite), "reseed" (the global planner), "total".
+  std::map<std::string, double> timing_ms;
+  std::map<std::string, double> stats;  // the repairer's counters (expansions, updated_edges)
+};
+
+// The paper's hybrid (SPEC §5): the global planner seeds a backbone, which becomes the
+// committed path; each tick folds the map changes into the cost model, and when a committed
+// cell ahead becomes lethal (which includes c_total >= C_high) or the remaining path's J rises
+// by more than epsilon, the local repairer finds a lattice detour from a state just ahead of
+// the vehicle back onto the backbone, and it is spliced in. No rejoin: re-seed globally. No
+// path at all: stop, with the reason. Which planner and repairer run is the config's choice.
+class HybridPipeline {
+ public:
+  HybridPipeline(AssembledPipeline& pipeline, HybridParams params);
+
+  // Seeds the backbone from `vehicle` to `goal`.
+  TickResult start(const Pose2& vehicle, const Pose2& goal);
+  // One control cycle: `changes` are layers the host has already written.
+  TickResult tick(double time_s, const Pose2& vehicle, const std::vector<MapChange>& changes);
+
+  const Path& committed() const { return committed_; }
+  std::size_t progress() const { return progress_; }  // the committed sample nearest the vehicle
+  bool stopped() const { return stopped_; }
+
+ private:
+  struct Piece {  // a stretch of the committed path with one curvature, priced
+    std::size_t from, to;
+    Primitive motion;
+    double cost;            // J on the current map
+    double committed_cost;  // J when it was committed: the baseline of the epsilon trigger
+    CellRegion cells;       // what it and its footprint may touch
+  };
+  void commit(Path path);
+  void reprice(std::size_t first, std::size_t last);
+  std::string checkAhead(const std::vector<CellRegion>& changed);
+  void advance(const Pose2& vehicle);
+  void repairOrReseed(const Pose2& vehicle, TickResult& r);
+  bool reseed(const Pose2& from, TickResult& r);
+  void stop(PlanStatus why, TickResult& r);
+  std::size_t spliceIndex() const;
+
+  AssembledPipeline* p_;
+  HybridParams params_;
+  Pose2 goal_;
+  Path backbone_, committed_;
+  std::vector<Piece> pieces_;
+  std::size_t progress_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace tp

@@ -1,0 +1,243 @@
+#include "tp/pipeline/hybrid_pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "tp/motion/path_primitive.hpp"
+#include "tp/motion/state_lattice.hpp"
+
+namespace tp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Pieces of the committed path are at most this long, so that a map change re-prices little.
+constexpr double kPieceLength = 2.0;
+// Poses closer than this (m, rad) are the same state: splice points must meet exactly.
+constexpr double kJoinTolerance = 1e-6;
+
+bool samePose(const Pose2& a, const Pose2& b) {
+  return std::hypot(a.x - b.x, a.y - b.y) < kJoinTolerance &&
+         std::abs(wrapAngle(a.yaw - b.yaw)) < kJoinTolerance;
+}
+
+// `tail` appended to `head`, whose last sample is `tail`'s first; arc length continues.
+void append(Path& head, const Path& tail, std::size_t from) {
+  const double offset = head.empty() ? 0.0 : head.back().s - tail[from].s;
+  if (!head.empty()) head.pop_back();  // the shared state keeps the curvature that follows it
+  for (std::size_t i = from; i < tail.size(); ++i) {
+    PathSample q = tail[i];
+    q.s += offset;
+    head.push_back(q);
+  }
+}
+
+}  // namespace
+
+HybridParams HybridParams::from(const ParamValues& v) {
+  return {v.number("epsilon"), v.number("splice_ahead_m"), v.number("repair_time_s"),
+          v.number("reseed_time_s")};
+}
+
+const char* toString(HybridAction a) {
+  switch (a) {
+    case HybridAction::none:
+      return "none";
+    case HybridAction::seeded:
+      return "seeded";
+    case HybridAction::repaired:
+      return "repaired";
+    case HybridAction::reseeded:
+      return "reseeded";
+    case HybridAction::stopped:
+      return "stopped";
+  }
+  return "?";
+}
+
+HybridPipeline::HybridPipeline(AssembledPipeline& p, HybridParams params)
+    : p_(&p), params_(params) {
+  if (!p.global_planner || !p.local_repairer || !p.primitives)
+    throw InputError("the hybrid pipeline needs a global_planner, a local_repairer and primitives");
+}
+
+TickResult HybridPipeline::start(const Pose2& vehicle, const Pose2& goal) {
+  const auto t0 = Clock::now();
+  TickResult r;
+  goal_ = goal;
+  stopped_ = false;
+  if (reseed(vehicle, r)) r.action = HybridAction::seeded;
+  r.timing_ms["total"] = msSince(t0);
+  return r;
+}
+
+TickResult HybridPipeline::tick(double, const Pose2& vehicle,
+                                const std::vector<MapChange>& changes) {
+  const auto t0 = Clock::now();
+  TickResult r;
+  std::vector<CellRegion> changed;
+  if (!changes.empty()) {
+    for (const MapChange& c : changes) p_->map->markDirty(c.layer, c.region);
+    changed = distinctRegions(applyMapChanges(*p_, &r.timing_ms));
+  }
+  if (!stopped_) {
+    advance(vehicle);
+    if (!changed.empty()) {
+      const auto t1 = Clock::now();
+      r.trigger = checkAhead(changed);
+      r.timing_ms["trigger"] = msSince(t1);
+    }
+    if (!r.trigger.empty()) repairOrReseed(vehicle, r);
+  }
+  r.timing_ms["total"] = msSince(t0);
+  return r;
+}
+
+void HybridPipeline::commit(Path path) {
+  committed_ = std::move(path);
+  progress_ = 0;
+  pieces_.clear();
+  for (std::size_t from = 0; from + 1 < committed_.size();) {
+    std::size_t to = from + 1;
+    while (to + 1 < committed_.size() && committed_[to].curvature == committed_[from].curvature &&
+           committed_[to].reverse == committed_[from].reverse &&
+           committed_[to + 1].s - committed_[from].s <= kPieceLength)
+      ++to;
+    pieces_.push_back({from, to, primitiveAlong(committed_, from, to), 0.0, 0.0, {}});
+    from = to;
+  }
+  reprice(0, pieces_.size());
+  for (Piece& piece : pieces_) piece.committed_cost = piece.cost;
+}
+
+void HybridPipeline::reprice(std::size_t first, std::size_t last) {
+  const GridGeometry& g = p_->map->geometry();
+  // The body reaches this far from the path (half its diagonal), plus a cell for rounding.
+  const Vehicle& v = p_->vehicle;
+  const int reach = int(std::ceil(0.5 * std::hypot(v.footprint_length_m, v.footprint_width_m) *
+                                  g.inverseResolution())) +
+                    1;
+  for (std::size_t i = first; i < last; ++i) {
+    Piece& piece = pieces_[i];
+    piece.cost = p_->evaluator->evaluate(piece.motion).cost;
+    CellRegion box;
+    for (std::size_t k = piece.from; k <= piece.to; ++k)
+      if (auto c = g.cellAt(committed_[k].pose.position())) box = box.united(CellRegion::cell(*c));
+    piece.cells = box.grown(reach);
+  }
+}
+
+void HybridPipeline::advance(const Pose2& vehicle) {
+  // The vehicle moves forward along the path: search a few metres ahead of the last match.
+  double best = INFINITY;
+  std::size_t best_i = progress_;
+  for (std::size_t i = progress_; i < committed_.size(); ++i) {
+    if (committed_[i].s - committed_[progress_].s > 5.0) break;
+    const double d = std::hypot(committed_[i].pose.x - vehicle.x, committed_[i].pose.y - vehicle.y);
+    if (d < best) best = d, best_i = i;
+  }
+  progress_ = best_i;
+}
+
+std::string HybridPipeline::checkAhead(const std::vector<CellRegion>& changed) {
+  double now = 0.0, then = 0.0;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    Piece& piece = pieces_[i];
+    if (piece.to <= progress_) continue;
+    const bool touched = std::any_of(changed.begin(), changed.end(), [&](const CellRegion& c) {
+      return !c.intersected(piece.cells).empty();
+    });
+    if (touched) {
+      // The piece the vehicle is on is checked from the vehicle on.
+      const std::size_t from = std::max(piece.from, progress_);
+      const EdgeEvaluation e = p_->evaluator->evaluate(primitiveAlong(committed_, from, piece.to));
+      if (!e.admissible) return "lethal: " + e.reason;
+      if (from == piece.from) piece.cost = e.cost;
+    }
+    now += piece.cost;
+    then += piece.committed_cost;
+  }
+  if (now > (1.0 + params_.epsilon) * then) return "cost";
+  return "";
+}
+
+std::size_t HybridPipeline::spliceIndex() const {
+  const StateLattice& lattice = p_->primitives->lattice();
+  const double from_s = committed_[progress_].s + params_.splice_ahead_m;
+  for (std::size_t i = progress_; i < committed_.size(); ++i) {
+    if (committed_[i].s < from_s) continue;
+    const Pose2& q = committed_[i].pose;
+    if (samePose(q, lattice.pose(lattice.nearestState(q)))) return i;
+  }
+  return committed_.size();
+}
+
+void HybridPipeline::repairOrReseed(const Pose2& vehicle, TickResult& r) {
+  const auto t0 = Clock::now();
+  const std::size_t k = spliceIndex();
+  if (k < committed_.size() &&
+      p_->evaluator->evaluate(primitiveAlong(committed_, progress_, k)).admissible) {
+    RepairRequest request{committed_[k].pose, PlanBudget(params_.repair_time_s)};
+    const RepairResult repair = p_->local_repairer->repair(request);
+    for (const auto& [key, value] : repair.stats) r.stats[key] = value;
+    r.timing_ms["repair"] = msSince(t0);
+    const bool joins =
+        repair.status.ok() && !repair.detour.empty() && repair.rejoin_index < backbone_.size() &&
+        samePose(repair.detour.front().pose, committed_[k].pose) &&
+        samePose(repair.detour.back().pose, backbone_[repair.rejoin_index].pose) &&
+        p_->evaluator->evaluate(primitiveAlong(repair.detour, 0, repair.detour.size() - 1))
+            .admissible;
+    if (joins) {
+      Path spliced(committed_.begin() + std::ptrdiff_t(progress_),
+                   committed_.begin() + std::ptrdiff_t(k) + 1);
+      append(spliced, repair.detour, 0);
+      append(spliced, backbone_, repair.rejoin_index);
+      commit(std::move(spliced));
+      r.action = HybridAction::repaired;
+      r.path_changed = true;
+      return;
+    }
+  }
+  const auto t1 = Clock::now();
+  if (reseed(vehicle, r)) r.action = HybridAction::reseeded;
+  r.timing_ms["reseed"] = msSince(t1);
+}
+
+bool HybridPipeline::reseed(const Pose2& from, TickResult& r) {
+  PlanRequest request;
+  request.start = from;
+  request.goal = goal_;
+  request.budget = PlanBudget(params_.reseed_time_s);
+  PlanResult plan = p_->global_planner->plan(request);
+  if (plan.status.ok() && plan.path.size() >= 2 &&
+      !p_->evaluator->evaluate(primitiveAlong(plan.path, 0, plan.path.size() - 1)).admissible)
+    plan.status = {PlanOutcome::no_path,
+                   "the global planner returned a path the edge evaluator "
+                   "rejects"};
+  if (!plan.status.ok()) {
+    stop({plan.status.outcome, "no repair and no global path: " + plan.status.message}, r);
+    return false;
+  }
+  backbone_ = plan.path;
+  p_->local_repairer->setBackbone(backbone_, goal_);
+  commit(std::move(plan.path));
+  r.path_changed = true;
+  return true;
+}
+
+void HybridPipeline::stop(PlanStatus why, TickResult& r) {
+  stopped_ = true;
+  if (!committed_.empty()) committed_ = {committed_[progress_]};
+  pieces_.clear();
+  progress_ = 0;
+  r.action = HybridAction::stopped;
+  r.status = std::move(why);
+  r.path_changed = true;
+}
+
+}  // namespace tp

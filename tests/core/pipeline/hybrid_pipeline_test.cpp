@@ -1,0 +1,194 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.hpp"
+#include "tp/geometry/arc_motion.hpp"
+#include "tp/motion/path_primitive.hpp"
+#include "tp/pipeline/hybrid_pipeline.hpp"
+
+namespace tp {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A flat, obstacle-free 40 m x 24 m world, the Jackal, VD-RRT* on the Dubins lattice and
+// VD-D* Lite: the paper's hybrid in miniature.
+std::string config(const std::string& repairer_extra = "") {
+  return "seed: 7\nvehicle: {include: " + test::sourceDir() +
+         "/configs/vehicles/jackal.yaml}\n"
+         "map: {type: synthetic, cells_x: 400, cells_y: 240, resolution_m: 0.1, amplitude_m: 0.0, "
+         "obstacle_density: 0.0}\n"
+         "cost_terms: [{type: slope}]\n"
+         "primitives: {type: dubins, lattice_resolution_m: 0.5, heading_bins: 16}\n"
+         "global_planner: {type: vd_rrt_star, max_iterations: 4000}\n"
+         "local_repairer: {type: vd_dstar_lite" +
+         repairer_extra + "}\n";
+}
+
+struct World {
+  test::TempDir dir;
+  AssembledPipeline p;
+  explicit World(const std::string& text) {
+    const auto file = dir.write("hybrid.yaml", text);
+    PluginRegistry registry;
+    registry.addDirectory(test::pluginDir());
+    const PipelineConfig c = loadPipelineConfig(file, registry);
+    p = assemblePipeline(c, registry);
+  }
+  // Marks the cells within `radius` of (x, y) occupied; returns the change.
+  MapChange post(double x, double y, double radius) {
+    return fill(layers::kOccupancy, [&](double px, double py) {
+      return std::hypot(px - x, py - y) <= radius ? 1.0f : NAN;
+    });
+  }
+  // Writes f(x, y) into every cell of `layer` where it is not NaN.
+  template <class F>
+  MapChange fill(const std::string& layer, F&& f) {
+    FloatLayer& l = p.map->floatLayer(layer);
+    const GridGeometry& g = p.map->geometry();
+    CellRegion touched;
+    for (int iy = 0; iy < g.ny(); ++iy)
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        const Eigen::Vector2d c = g.cellCenter({ix, iy});
+        const float v = f(c.x(), c.y());
+        if (std::isnan(v)) continue;
+        l(ix, iy) = v;
+        touched = touched.united(CellRegion::cell({ix, iy}));
+      }
+    return {layer, touched};
+  }
+};
+
+const Pose2 kStart{3, 12, 0}, kGoal{37, 12, 0};
+
+// The committed path, independently of the pipeline: consecutive samples are joined by the arc
+// of the sample's curvature (|kappa| <= 1/R_min), also across the splice points, and the
+// edge evaluator accepts all of it.
+void expectDrivable(const AssembledPipeline& p, const Path& path) {
+  ASSERT_GE(path.size(), 2u);
+  const double kappa_max = 1.0 / p.primitives->turningRadius() + 1e-9;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const PathSample& a = path[i];
+    const double ds = (path[i + 1].s - a.s) * (a.reverse ? -1.0 : 1.0);
+    ASSERT_LE(std::abs(a.curvature), kappa_max) << "sample " << i;
+    const Pose2 end = advanceAlongArc(a.pose, a.curvature, ds);
+    ASSERT_NEAR(end.x, path[i + 1].pose.x, 1e-6) << "sample " << i;
+    ASSERT_NEAR(end.y, path[i + 1].pose.y, 1e-6) << "sample " << i;
+    ASSERT_NEAR(wrapAngle(end.yaw - path[i + 1].pose.yaw), 0.0, 1e-6) << "sample " << i;
+  }
+  const EdgeEvaluation e = p.evaluator->evaluate(primitiveAlong(path, 0, path.size() - 1));
+  EXPECT_TRUE(e.admissible) << e.reason << " at s = " << e.at_s;
+}
+
+// The committed sample nearest arc length s.
+const PathSample& at(const Path& path, double s) {
+  std::size_t i = 0;
+  while (i + 1 < path.size() && path[i].s < s) ++i;
+  return path[i];
+}
+
+double minDistance(const Path& path, double x, double y) {
+  double d = INFINITY;
+  for (const auto& q : path) d = std::min(d, std::hypot(q.pose.x - x, q.pose.y - y));
+  return d;
+}
+
+TEST(HybridPipeline, APostOnThePathIsRepairedAroundAndTheDetourRejoinsTheBackbone) {
+  World w(config());
+  HybridPipeline h(w.p, HybridParams{});
+  const TickResult seeded = h.start(kStart, kGoal);
+  ASSERT_EQ(seeded.action, HybridAction::seeded) << seeded.status.message;
+  const Path backbone = h.committed();
+  expectDrivable(w.p, backbone);
+  // The paper's vignette: a 10 cm post appears on the committed path, 10 m ahead.
+  const PathSample& ahead = at(backbone, 10.0);
+  const TickResult r = h.tick(0.01, kStart, {w.post(ahead.pose.x, ahead.pose.y, 0.05)});
+  EXPECT_THAT(r.trigger, HasSubstr("lethal"));
+  ASSERT_EQ(r.action, HybridAction::repaired) << r.status.message;
+  EXPECT_TRUE(r.path_changed);
+  EXPECT_GT(r.timing_ms.at("repair"), 0.0);
+  EXPECT_GT(r.stats.at("expansions"), 0.0);
+  const Path& repaired = h.committed();
+  expectDrivable(w.p, repaired);
+  EXPECT_GT(minDistance(repaired, ahead.pose.x, ahead.pose.y), 0.05);
+  // It starts where the vehicle is and ends on the untouched tail of the backbone.
+  EXPECT_NEAR(repaired.front().pose.x, kStart.x, 1e-9);
+  EXPECT_NEAR(repaired.back().pose.x, backbone.back().pose.x, 1e-9);
+  EXPECT_NEAR(repaired.back().pose.y, backbone.back().pose.y, 1e-9);
+  // A tick without map changes changes nothing.
+  EXPECT_EQ(h.tick(0.02, kStart, {}).action, HybridAction::none);
+}
+
+TEST(HybridPipeline, TwoSuccessiveObstaclesAreRepairedOneAfterTheOther) {
+  World w(config());
+  HybridPipeline h(w.p, HybridParams{});
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  // First a fence across the path, then a depression beside the detour: the second repair
+  // squeezes through what is left (the paper's second vignette).
+  const PathSample& a = at(h.committed(), 9.0);
+  const Pose2 fence = a.pose;
+  const TickResult first =
+      h.tick(0.01, kStart, {w.fill(layers::kOccupancy, [&](double x, double y) {
+               return std::abs(x - fence.x) < 0.1 && std::abs(y - fence.y) < 1.0 ? 1.0f : NAN;
+             })});
+  ASSERT_EQ(first.action, HybridAction::repaired) << first.status.message;
+  expectDrivable(w.p, h.committed());
+  const PathSample& b = at(h.committed(), 9.0);
+  const Pose2 pit = b.pose;
+  const TickResult second =
+      h.tick(0.02, kStart, {w.fill(layers::kElevation, [&](double x, double y) {
+               return std::hypot(x - pit.x, y - pit.y) < 0.6 ? -1.0f : NAN;
+             })});
+  ASSERT_EQ(second.action, HybridAction::repaired) << second.status.message;
+  expectDrivable(w.p, h.committed());
+  EXPECT_GT(minDistance(h.committed(), pit.x, pit.y), 0.6);
+}
+
+TEST(HybridPipeline, AWallBeyondTheRepairHorizonForcesAGlobalReseed) {
+  World w(config(", horizon_m: 6"));
+  HybridPipeline h(w.p, HybridParams{});
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  // A wall across the corridor at x = 20 m with a gap only near the north edge, far outside
+  // the 6 m repair window.
+  const TickResult r = h.tick(0.01, kStart, {w.fill(layers::kOccupancy, [](double x, double y) {
+                                return std::abs(x - 20.0) < 0.15 && y < 20.0 ? 1.0f : NAN;
+                              })});
+  ASSERT_EQ(r.action, HybridAction::reseeded) << r.status.message;
+  expectDrivable(w.p, h.committed());
+  EXPECT_GT(at(h.committed(), 1e9).pose.x, 36.0);  // still reaches the goal
+}
+
+TEST(HybridPipeline, AClosedBoxAroundTheGoalStopsTheVehicleWithTheReason) {
+  World w(config());
+  HybridPipeline h(w.p, HybridParams{});
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  const TickResult r = h.tick(0.01, kStart, {w.fill(layers::kOccupancy, [](double x, double y) {
+                                const double d =
+                                    std::max(std::abs(x - kGoal.x), std::abs(y - kGoal.y));
+                                return d > 1.5 && d < 1.8 ? 1.0f : NAN;
+                              })});
+  ASSERT_EQ(r.action, HybridAction::stopped);
+  EXPECT_TRUE(h.stopped());
+  EXPECT_EQ(r.status.outcome, PlanOutcome::no_path);
+  EXPECT_THAT(r.status.message, HasSubstr("no repair and no global path"));
+  EXPECT_EQ(h.committed().size(), 1u);  // stay where you are
+}
+
+TEST(HybridPipeline, ACostRiseAboveEpsilonTriggersARepairWithoutAnyLethalCell) {
+  World w(config());
+  HybridPipeline h(w.p, HybridParams{});
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  // A 0.3-slope ridge across the whole map: c_slope = 0.3 over 10 m of a ~34 m path.
+  const TickResult r =
+      h.tick(0.01, kStart, {w.fill(layers::kElevation, [](double x, double) {
+               return x > 10.0 && x < 20.0 ? float(0.3 * std::min(x - 10.0, 20.0 - x)) : NAN;
+             })});
+  EXPECT_EQ(r.trigger, "cost");
+  EXPECT_NE(r.action, HybridAction::stopped) << r.status.message;
+  expectDrivable(w.p, h.committed());
+}
+
+}  // namespace
+}  // namespace tp
