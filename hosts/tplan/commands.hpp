@@ -18,5 +18,6 @@ Action addSteerCommand(CLI::App& app);
 Action addPrimitivesCommand(CLI::App& app);
 Action addCostmapCommand(CLI::App& app);
 Action addPlanCommand(CLI::App& app);
+Action addBenchRepairCommand(CLI::App& app);
 
 }  // namespace tp::cli

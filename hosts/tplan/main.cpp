@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       {"primitives", addPrimitivesCommand(app)},
       {"costmap", addCostmapCommand(app)},
       {"plan", addPlanCommand(app)},
+      {"bench-repair", addBenchRepairCommand(app)},
   };
   try {
     app.parse(argc, argv);

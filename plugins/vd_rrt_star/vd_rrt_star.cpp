@@ -16,7 +16,9 @@ ParamSchema VdRrtStar::schema() {
       numberParam("goal_bias", 0.05, "1", 0.0, 1.0, "probability of sampling the goal"),
       numberParam("gamma_m", 0.0, "m", 0.0, 1e6,
                   "rewiring constant gamma of r(n) = gamma sqrt(log n / n); 0 = from the map area"),
-      numberParam("max_edge_m", 5.0, "m", 0.1, 1e4, "samples farther than this are pulled closer"),
+      numberParam("max_edge_m", 5.0, "m", 0.1, 1e4,
+                  "longest edge: samples farther than this from the tree are pulled closer, and "
+                  "the goal connects only from nodes this close"),
       integerParam("max_neighbours", 100, 1, 1000, "near nodes considered per sample"),
       boolParam("snap_to_lattice", true, "nodes are lattice states of the primitive set"),
       integerParam("max_iterations", 0, 0, 1e12, "iteration budget; 0 = only the time budget"),
@@ -183,6 +185,9 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
     const std::size_t near = s.tree.nearest(q, 1).front();
     if (!to_goal) q.yaw = sampleHeading(s.tree[near].pose, q);
     const double d = euclid(s.tree[near].pose, q);
+    // No edge is longer than max_edge, the goal's included: a repairer rejoins the path at its
+    // nodes (lattice states), so they must come at least that often.
+    if (to_goal && d > max_edge_) continue;
     if (!to_goal && d > max_edge_) {
       const double f = max_edge_ / d;
       q.x = s.tree[near].pose.x + f * (q.x - s.tree[near].pose.x);

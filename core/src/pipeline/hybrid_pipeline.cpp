@@ -76,6 +76,17 @@ TickResult HybridPipeline::start(const Pose2& vehicle, const Pose2& goal) {
   return r;
 }
 
+TickResult HybridPipeline::startWith(const Path& backbone, const Pose2& goal,
+                                     const Pose2& vehicle) {
+  const auto t0 = Clock::now();
+  TickResult r;
+  goal_ = goal;
+  stopped_ = false;
+  if (adopt(backbone, vehicle, r)) r.action = HybridAction::seeded;
+  r.timing_ms["total"] = msSince(t0);
+  return r;
+}
+
 TickResult HybridPipeline::tick(double, const Pose2& vehicle,
                                 const std::vector<MapChange>& changes) {
   const auto t0 = Clock::now();
@@ -132,12 +143,12 @@ void HybridPipeline::reprice(std::size_t first, std::size_t last) {
   }
 }
 
-void HybridPipeline::advance(const Pose2& vehicle) {
+void HybridPipeline::advance(const Pose2& vehicle, double window_m) {
   // The vehicle moves forward along the path: search a few metres ahead of the last match.
   double best = INFINITY;
   std::size_t best_i = progress_;
   for (std::size_t i = progress_; i < committed_.size(); ++i) {
-    if (committed_[i].s - committed_[progress_].s > 5.0) break;
+    if (committed_[i].s - committed_[progress_].s > window_m) break;
     const double d = std::hypot(committed_[i].pose.x - vehicle.x, committed_[i].pose.y - vehicle.y);
     if (d < best) best = d, best_i = i;
   }
@@ -179,33 +190,42 @@ std::size_t HybridPipeline::spliceIndex() const {
 
 void HybridPipeline::repairOrReseed(const Pose2& vehicle, TickResult& r) {
   const auto t0 = Clock::now();
-  const std::size_t k = spliceIndex();
-  if (k < committed_.size() &&
-      p_->evaluator->evaluate(primitiveAlong(committed_, progress_, k)).admissible) {
-    RepairRequest request{committed_[k].pose, PlanBudget(params_.repair_time_s)};
-    const RepairResult repair = p_->local_repairer->repair(request);
-    for (const auto& [key, value] : repair.stats) r.stats[key] = value;
-    r.timing_ms["repair"] = msSince(t0);
-    const bool joins =
-        repair.status.ok() && !repair.detour.empty() && repair.rejoin_index < backbone_.size() &&
-        samePose(repair.detour.front().pose, committed_[k].pose) &&
-        samePose(repair.detour.back().pose, backbone_[repair.rejoin_index].pose) &&
-        p_->evaluator->evaluate(primitiveAlong(repair.detour, 0, repair.detour.size() - 1))
-            .admissible;
-    if (joins) {
-      Path spliced(committed_.begin() + std::ptrdiff_t(progress_),
-                   committed_.begin() + std::ptrdiff_t(k) + 1);
-      append(spliced, repair.detour, 0);
-      append(spliced, backbone_, repair.rejoin_index);
-      commit(std::move(spliced));
-      r.action = HybridAction::repaired;
-      r.path_changed = true;
-      return;
-    }
+  r.repair_failure = tryRepair(r);
+  r.timing_ms["repair"] = msSince(t0);
+  if (r.repair_failure.empty()) {
+    r.action = HybridAction::repaired;
+    r.path_changed = true;
+    return;
   }
   const auto t1 = Clock::now();
   if (reseed(vehicle, r)) r.action = HybridAction::reseeded;
   r.timing_ms["reseed"] = msSince(t1);
+}
+
+// Splices a detour in, or says why not.
+std::string HybridPipeline::tryRepair(TickResult& r) {
+  const std::size_t k = spliceIndex();
+  if (k >= committed_.size()) return "no lattice state to leave the committed path from";
+  if (!p_->evaluator->evaluate(primitiveAlong(committed_, progress_, k)).admissible)
+    return "the committed path is blocked before the detour could leave it";
+  const RepairResult repair =
+      p_->local_repairer->repair({committed_[k].pose, PlanBudget(params_.repair_time_s)});
+  for (const auto& [key, value] : repair.stats) r.stats[key] = value;
+  if (!repair.status.ok())
+    return std::string(toString(repair.status.outcome)) + ": " + repair.status.message;
+  if (repair.detour.empty() || repair.rejoin_index >= backbone_.size() ||
+      !samePose(repair.detour.front().pose, committed_[k].pose) ||
+      !samePose(repair.detour.back().pose, backbone_[repair.rejoin_index].pose))
+    return "the detour does not join the committed path and the backbone";
+  const EdgeEvaluation e =
+      p_->evaluator->evaluate(primitiveAlong(repair.detour, 0, repair.detour.size() - 1));
+  if (!e.admissible) return "the edge evaluator rejects the detour: " + e.reason;
+  Path spliced(committed_.begin() + std::ptrdiff_t(progress_),
+               committed_.begin() + std::ptrdiff_t(k) + 1);
+  append(spliced, repair.detour, 0);
+  append(spliced, backbone_, repair.rejoin_index);
+  commit(std::move(spliced));
+  return "";
 }
 
 bool HybridPipeline::reseed(const Pose2& from, TickResult& r) {
@@ -214,19 +234,31 @@ bool HybridPipeline::reseed(const Pose2& from, TickResult& r) {
   request.goal = goal_;
   request.budget = PlanBudget(params_.reseed_time_s);
   PlanResult plan = p_->global_planner->plan(request);
-  if (plan.status.ok() && plan.path.size() >= 2 &&
-      !p_->evaluator->evaluate(primitiveAlong(plan.path, 0, plan.path.size() - 1)).admissible)
-    plan.status = {PlanOutcome::no_path,
-                   "the global planner returned a path the edge evaluator "
-                   "rejects"};
   if (!plan.status.ok()) {
     stop({plan.status.outcome, "no repair and no global path: " + plan.status.message}, r);
     return false;
   }
-  backbone_ = plan.path;
+  return adopt(std::move(plan.path), from, r);
+}
+
+// Every path is re-checked before it is driven (SPEC §5). The repairer then runs its first
+// search from just ahead of the vehicle, so that the first repair is already incremental.
+bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r) {
+  if (backbone.size() < 2 ||
+      !p_->evaluator->evaluate(primitiveAlong(backbone, 0, backbone.size() - 1)).admissible) {
+    stop({PlanOutcome::no_path, "the backbone is not drivable (the edge evaluator rejects it)"}, r);
+    return false;
+  }
+  backbone_ = backbone;
   p_->local_repairer->setBackbone(backbone_, goal_);
-  commit(std::move(plan.path));
+  commit(std::move(backbone));
+  advance(vehicle, INFINITY);
   r.path_changed = true;
+  const auto t0 = Clock::now();
+  const std::size_t k = spliceIndex();
+  if (k < committed_.size())
+    p_->local_repairer->repair({committed_[k].pose, PlanBudget(params_.repair_time_s * 20)});
+  r.timing_ms["prime"] = msSince(t0);
   return true;
 }
 

@@ -38,21 +38,23 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   if (config.primitives)
     p.primitives = makeConfiguredPlugin<PrimitiveSet>(registry, *config.primitives,
                                                       pluginContext(config, *config.primitives));
-  auto plannerContext = [&](const PluginSlot& slot) {
-    PlannerContext c;
-    static_cast<PluginContext&>(c) = pluginContext(config, slot);
-    c.map = p.map.get();
-    c.primitives = p.primitives.get();
-    c.evaluator = p.evaluator.get();
-    return c;
-  };
   if (config.global_planner)
-    p.global_planner = makeConfiguredPlugin<GlobalPlanner>(registry, *config.global_planner,
-                                                           plannerContext(*config.global_planner));
+    p.global_planner = makeConfiguredPlugin<GlobalPlanner>(
+        registry, *config.global_planner, plannerContext(config, p, *config.global_planner));
   if (config.local_repairer)
-    p.local_repairer = makeConfiguredPlugin<LocalRepairer>(registry, *config.local_repairer,
-                                                           plannerContext(*config.local_repairer));
+    p.local_repairer = makeConfiguredPlugin<LocalRepairer>(
+        registry, *config.local_repairer, plannerContext(config, p, *config.local_repairer));
   return p;
+}
+
+PlannerContext plannerContext(const PipelineConfig& config, const AssembledPipeline& p,
+                              const PluginSlot& slot) {
+  PlannerContext c;
+  static_cast<PluginContext&>(c) = pluginContext(config, slot);
+  c.map = p.map.get();
+  c.primitives = p.primitives.get();
+  c.evaluator = p.evaluator.get();
+  return c;
 }
 
 std::map<std::string, CellRegion> applyMapChanges(AssembledPipeline& p,

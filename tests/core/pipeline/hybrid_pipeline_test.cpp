@@ -37,10 +37,13 @@ struct World {
     const PipelineConfig c = loadPipelineConfig(file, registry);
     p = assemblePipeline(c, registry);
   }
-  // Marks the cells within `radius` of (x, y) occupied; returns the change.
+  // Marks the cells a post of `radius` at (x, y) overlaps occupied; returns the change.
   MapChange post(double x, double y, double radius) {
-    return fill(layers::kOccupancy, [&](double px, double py) {
-      return std::hypot(px - x, py - y) <= radius ? 1.0f : NAN;
+    const double h = 0.5 * p.map->geometry().resolution();
+    return fill(layers::kOccupancy, [&](double cx, double cy) {
+      const double dx = std::max(0.0, std::abs(cx - x) - h),
+                   dy = std::max(0.0, std::abs(cy - y) - h);
+      return std::hypot(dx, dy) <= radius ? 1.0f : NAN;
     });
   }
   // Writes f(x, y) into every cell of `layer` where it is not NaN.
@@ -188,6 +191,22 @@ TEST(HybridPipeline, ACostRiseAboveEpsilonTriggersARepairWithoutAnyLethalCell) {
   EXPECT_EQ(r.trigger, "cost");
   EXPECT_NE(r.action, HybridAction::stopped) << r.status.message;
   expectDrivable(w.p, h.committed());
+}
+
+TEST(HybridPipeline, ABackboneFromElsewhereIsRecheckedBeforeItIsDriven) {
+  World w(config());
+  HybridPipeline h(w.p, HybridParams{});
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  const Path backbone = h.committed();
+  const PathSample& mid = at(backbone, 12.0);
+  w.p.map->floatLayer(layers::kOccupancy).fill(0.0f);
+  const MapChange c = w.post(mid.pose.x, mid.pose.y, 0.3);
+  w.p.map->markDirty(c.layer, c.region);
+  applyMapChanges(w.p);
+  // The same path again, now through an obstacle: refused, and the vehicle stays.
+  const TickResult r = h.startWith(backbone, kGoal, kStart);
+  EXPECT_EQ(r.action, HybridAction::stopped);
+  EXPECT_THAT(r.status.message, HasSubstr("not drivable"));
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ struct TickResult {
   HybridAction action = HybridAction::none;
   PlanStatus status = PlanStatus::success();  // why, when stopped
   std::string trigger;                        // what fired a repair: "lethal", "cost", ...
+  std::string repair_failure;                 // why the repair was not used, when re-seeded
   bool path_changed = false;
   // Wall time per module in ms (the paper's Table III): "fusion" (cost terms incl. Bekker and
   // the fused raster), "trigger" (re-checking the committed path: collision checks and
@@ -50,8 +51,12 @@ class HybridPipeline {
  public:
   HybridPipeline(AssembledPipeline& pipeline, HybridParams params);
 
-  // Seeds the backbone from `vehicle` to `goal`.
+  // Seeds the backbone from `vehicle` to `goal` with the global planner.
   TickResult start(const Pose2& vehicle, const Pose2& goal);
+  // Takes `backbone` (a path planned elsewhere, or an earlier seed) as the backbone instead,
+  // with the vehicle anywhere along it. It is re-checked by the edge evaluator first; an
+  // undrivable one stops the pipeline.
+  TickResult startWith(const Path& backbone, const Pose2& goal, const Pose2& vehicle);
   // One control cycle: `changes` are layers the host has already written.
   TickResult tick(double time_s, const Pose2& vehicle, const std::vector<MapChange>& changes);
 
@@ -70,9 +75,11 @@ class HybridPipeline {
   void commit(Path path);
   void reprice(std::size_t first, std::size_t last);
   std::string checkAhead(const std::vector<CellRegion>& changed);
-  void advance(const Pose2& vehicle);
+  void advance(const Pose2& vehicle, double window_m = 5.0);
   void repairOrReseed(const Pose2& vehicle, TickResult& r);
+  std::string tryRepair(TickResult& r);
   bool reseed(const Pose2& from, TickResult& r);
+  bool adopt(Path backbone, const Pose2& vehicle, TickResult& r);
   void stop(PlanStatus why, TickResult& r);
   std::size_t spliceIndex() const;
 

@@ -41,6 +41,11 @@ using MapEdit = std::function<void(TerrainMap&)>;
 AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
                                    const MapEdit& edit_map = {});
 
+// The context a planner or repairer of `slot` is configured with: its parameters and the
+// pipeline's map, primitives and evaluator (for a host that makes a second instance).
+PlannerContext plannerContext(const PipelineConfig& config, const AssembledPipeline& pipeline,
+                              const PluginSlot& slot);
+
 // After the host changed map layers (and marked them dirty): recomputes the costs that depend on
 // them, refreshes the evaluator, tells the global planner and the repairer (onMapUpdate with
 // the distinct changed regions, which include the inputs pose terms read), and returns what
