@@ -44,13 +44,15 @@ struct Timed {
   std::vector<std::pair<double, double>> improvements;  // (ms since start, cost)
 };
 
-Timed runQuery(GlobalPlanner& planner, const Query& q, double time_limit_s, bool record_tree) {
+Timed runQuery(GlobalPlanner& planner, const Query& q, double time_limit_s, bool record_tree,
+               bool first_solution) {
   Timed t;
   PlanRequest request;
   request.start = q.start;
   request.goal = q.goal;
   request.budget = PlanBudget(time_limit_s);
   request.record_tree = record_tree;
+  request.stop_at_first_solution = first_solution;
   request.on_improvement = [&](double s, double cost) {
     t.improvements.push_back({1e3 * s, cost});
   };
@@ -122,7 +124,7 @@ Action addPlanCommand(CLI::App& app) {
       "plan", "Plan one query with the config's global planner on its static map");
   struct Options {
     std::string config, start, goal, out;
-    bool json = false;
+    bool json = false, first = false;
     double time_limit_s = 30.0;
     std::optional<std::uint64_t> seed;
   };
@@ -135,6 +137,7 @@ Action addPlanCommand(CLI::App& app) {
                   "Wall-time budget in s (the planner's max_iterations, if set, stops it first)")
       ->check(CLI::Range(1e-3, 3600.0));
   cmd->add_option("--seed", o->seed, "Override the config's seed");
+  cmd->add_flag("--first-solution", o->first, "Stop at the first solution (anytime planners)");
   cmd->add_flag("--json", o->json,
                 "Print one JSON object: outcome, length_m, cost, planning_ms, poses [x, y, yaw]");
   cmd->add_option("--out", o->out, "Write plan.json and plan.png (map, tree, path) here");
@@ -149,7 +152,7 @@ Action addPlanCommand(CLI::App& app) {
                        "global_planner: {type: vd_rrt_star})");
     const Query q = resolveQuery(config, o->start, o->goal);
     AssembledPipeline p = assemblePipeline(config, registry);
-    const Timed t = runQuery(*p.global_planner, q, o->time_limit_s, !o->out.empty());
+    const Timed t = runQuery(*p.global_planner, q, o->time_limit_s, !o->out.empty(), o->first);
     const json j = toJson(config, q, t);
     if (!o->out.empty()) writeOutputs(o->out, p, q, t, j);
     if (o->json)
