@@ -108,8 +108,10 @@ void report(benchmark::State& state, const std::vector<double>& ms, double expan
   // Where the time goes (last iteration): onMapUpdate's edge re-pricing vs the search.
   state.counters["update_ms"] = last.stats.at("update_ms");
   state.counters["updated_edges"] = last.stats.at("updated_edges");
+  state.counters["stale_edges"] = last.stats.at("stale_edges");
   state.counters["search_ms"] = last.stats.at("ms");
   state.counters["edge_evaluations"] = last.stats.at("edge_evaluations");
+  state.counters["evaluator_evaluations"] = last.stats.at("evaluator_evaluations");
   state.counters["p50_ms"] = percentile(ms, 0.5);
   state.counters["p99_ms"] = percentile(ms, 0.99);
   state.counters["max_ms"] = percentile(ms, 1.0);

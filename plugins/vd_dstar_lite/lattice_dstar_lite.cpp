@@ -59,12 +59,40 @@ std::size_t LatticeDStarLite::onCellsChanged(const std::vector<CellRegion>& chan
   return onEdgesChanged(edges);
 }
 
+bool LatticeDStarLite::canDefer(Vertex u, Vertex v, double c_old) const {
+  // The search reads c(u, v) only through rhs(u) = min over u's successors of c + g (a goal's rhs
+  // is its terminal). The new cost need not be known now when the edge was not the minimum
+  // (c_old + g(v) > rhs(u)) and cannot become it (c + g(v) >= h(u, v) + g(v) > rhs(u), the
+  // heuristic being a lower bound of every edge cost; shrunk by 1e-6 against rounding): rhs(u)
+  // is right whatever the new cost is. Every later event that could make it matter reads the
+  // edge first and so re-prices it: a change of g(v) (an expansion walks v's predecessors) and a
+  // rise of rhs(u) (recomputed from all successors). A stale edge changed again is therefore not
+  // the minimum either (c_old = +inf stands for "not the minimum"), and the engine's decrease
+  // branch is the right update for it when it is re-priced.
+  if (engine_.isGoal(u)) return true;
+  const double gv = engine_.g(v);
+  if (!(gv < LatticeSearchGraph::kInf)) return true;
+  const double rhs = engine_.rhs(u);
+  return c_old + gv > rhs && 0.999999 * graph_.heuristic(u, v) + gv > rhs;
+}
+
 std::size_t LatticeDStarLite::onEdgesChanged(
     const std::vector<std::pair<LatticeState, const LatticePrimitive*>>& edges) {
   std::size_t n = 0;
-  for (const auto& [s, p] : edges)
-    n += graph_.refresh(
-        s, *p, [&](Vertex u, Vertex v, double c_old, double c_new) { notify(u, v, c_old, c_new); });
+  for (const auto& [s, p] : edges) {
+    const auto e = graph_.cachedEdge(s, *p);
+    if (!e) continue;
+    ++n;
+    const double c_old = e->stale ? LatticeSearchGraph::kInf : e->cost;
+    if (canDefer(e->u, e->v, c_old)) {
+      if (!e->stale) ++stale_edges_;
+      graph_.markStale(e->at);
+      continue;
+    }
+    ++repriced_edges_;
+    const double c_new = graph_.reprice(e->at);
+    if (c_new != c_old) notify(e->u, e->v, c_old, c_new);
+  }
   return n;
 }
 

@@ -38,14 +38,18 @@ class LatticeDStarLite {
   // Makes s a goal with this terminal cost (+inf: no longer a goal). False outside the window.
   bool setGoal(const LatticeState& s, double terminal);
 
-  // OnMapUpdate: re-prices the cached edges whose sweep meets a changed region and updates their
-  // start vertices. Returns how many edges were re-evaluated.
+  // OnMapUpdate: the cached edges whose sweep meets a changed region are re-priced (and their
+  // start vertices updated) or, where their cost cannot matter to the search now, marked stale
+  // (re-priced when next read). Returns how many cached edges were affected.
   std::size_t onCellsChanged(const std::vector<CellRegion>& changed,
                              const LatticeSweepIndex& index);
   // The same for edges listed explicitly (a cost function that is not a map).
   std::size_t onEdgesChanged(
       const std::vector<std::pair<LatticeState, const LatticePrimitive*>>& edges);
-  std::size_t changedEdges() const { return changed_edges_; }  // cumulative
+  // Cumulative: edges whose cost changed, re-priced by OnMapUpdate, marked stale by it.
+  std::size_t changedEdges() const { return changed_edges_; }
+  std::size_t repricedEdges() const { return repriced_edges_; }
+  std::size_t staleEdges() const { return stale_edges_; }
 
   // ComputeShortestPath; stop() is a budget polled during the search.
   template <class Stop>
@@ -64,10 +68,11 @@ class LatticeDStarLite {
 
  private:
   void notify(Vertex u, Vertex v, double c_old, double c_new);
+  bool canDefer(Vertex u, Vertex v, double c_old) const;
 
   LatticeSearchGraph graph_;
   Engine engine_;
-  std::size_t changed_edges_ = 0;
+  std::size_t changed_edges_ = 0, repriced_edges_ = 0, stale_edges_ = 0;
 };
 
 }  // namespace tp::dstar

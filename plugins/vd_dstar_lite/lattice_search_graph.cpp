@@ -46,6 +46,7 @@ std::optional<LatticeSearchGraph::Vertex> LatticeSearchGraph::vertex(const Latti
   if (added) {
     states_.push_back(s);
     cost_.resize(cost_.size() + max_out_, std::numeric_limits<double>::quiet_NaN());
+    stale_.resize(stale_.size() + max_out_, 0);
     succ_.resize(succ_.size() + max_out_, kUnknown);
     pred_.resize(pred_.size() + max_in_, kUnknown);
   }
@@ -74,12 +75,32 @@ LatticeSearchGraph::Vertex LatticeSearchGraph::predecessorId(Vertex v, int slot)
 
 double LatticeSearchGraph::edgeCost(Vertex u, int slot) {
   const std::size_t at = std::size_t(u) * max_out_ + slot;
-  if (std::isnan(cost_[at])) {
-    const double c = cost_fn_(states_[u], *lattice_->departing(states_[u].heading)[slot]);
-    ++evaluations_;
-    cost_[at] = std::isnan(c) ? kInf : c;
-  }
+  return std::isnan(cost_[at]) ? reprice(at) : cost_[at];
+}
+
+double LatticeSearchGraph::reprice(std::size_t at) {
+  const Vertex u = Vertex(at / std::size_t(max_out_));
+  const int slot = int(at % std::size_t(max_out_));
+  const double c = cost_fn_(states_[u], *lattice_->departing(states_[u].heading)[slot]);
+  ++evaluations_;
+  cost_[at] = std::isnan(c) ? kInf : c;
+  stale_[at] = 0;
   return cost_[at];
+}
+
+void LatticeSearchGraph::markStale(std::size_t at) {
+  cost_[at] = std::numeric_limits<double>::quiet_NaN();
+  stale_[at] = 1;
+}
+
+std::optional<LatticeSearchGraph::CachedEdge> LatticeSearchGraph::cachedEdge(
+    const LatticeState& s, const LatticePrimitive& p) const {
+  const auto u = find(s);
+  if (!u) return std::nullopt;
+  const std::size_t at = std::size_t(*u) * max_out_ + out_slot_[index(p)];
+  const bool stale = stale_[at] != 0;
+  if (std::isnan(cost_[at]) && !stale) return std::nullopt;
+  return CachedEdge{*u, succ_[at], at, stale, cost_[at]};
 }
 
 double LatticeSearchGraph::heuristic(Vertex a, Vertex b) const {

@@ -51,10 +51,19 @@ class LatticeSearchGraph {
   void forEachPredecessor(Vertex v, F&& f);
   double heuristic(Vertex a, Vertex b) const;
 
-  // Re-evaluates edge (state s, primitive p) if its cost is cached; on a change calls
-  // notify(u, v, c_old, c_new) after storing the new cost. Returns whether it was re-evaluated.
-  template <class Notify>
-  bool refresh(const LatticeState& s, const LatticePrimitive& p, Notify&& notify);
+  // A cached edge (state s, primitive p) as OnMapUpdate sees it; nullopt when s is unknown or
+  // the edge was never read (nothing depends on it then: its first read evaluates it afresh).
+  struct CachedEdge {
+    Vertex u, v;
+    std::size_t at;  // slot of the cache
+    bool stale;      // marked stale: no cost known, the next read re-evaluates it
+    double cost;     // the cached cost (NaN when stale)
+  };
+  std::optional<CachedEdge> cachedEdge(const LatticeState& s, const LatticePrimitive& p) const;
+  // Evaluates the edge afresh and caches the result.
+  double reprice(std::size_t at);
+  // Forgets the cost; the next read of the edge re-evaluates it (lazy re-pricing).
+  void markStale(std::size_t at);
 
   // The cheapest cached primitive from u to v (the path read-off), null if none.
   const LatticePrimitive* primitiveBetween(Vertex u, Vertex v) const;
@@ -80,7 +89,8 @@ class LatticeSearchGraph {
   std::vector<int> out_slot_;  // per primitive: its index among those departing its heading
   std::unordered_map<std::uint64_t, Vertex> ids_;
   std::vector<LatticeState> states_;
-  std::vector<double> cost_;  // vertex * max_out_ + slot; NaN = not evaluated yet
+  std::vector<double> cost_;  // vertex * max_out_ + slot; NaN = not evaluated yet, or stale
+  std::vector<char> stale_;   // vertex * max_out_ + slot: read once, marked stale since
   std::vector<Vertex> succ_;  // vertex * max_out_ + slot
   std::vector<Vertex> pred_;  // vertex * max_in_ + slot
   std::uint64_t evaluations_ = 0;
@@ -106,21 +116,6 @@ void LatticeSearchGraph::forEachPredecessor(Vertex v, F&& f) {
     succ_[std::size_t(u) * max_out_ + slot] = v;
     f(u, edgeCost(u, slot));
   }
-}
-
-template <class Notify>
-bool LatticeSearchGraph::refresh(const LatticeState& s, const LatticePrimitive& p,
-                                 Notify&& notify) {
-  const auto u = find(s);
-  if (!u) return false;
-  const std::size_t at = std::size_t(*u) * max_out_ + out_slot_[index(p)];
-  const double c_old = cost_[at];
-  if (std::isnan(c_old)) return false;  // never read: nothing depends on it
-  const double c_new = cost_fn_(s, p);
-  ++evaluations_;
-  cost_[at] = std::isnan(c_new) ? kInf : c_new;
-  if (cost_[at] != c_old) notify(*u, succ_[at], c_old, cost_[at]);
-  return true;
 }
 
 }  // namespace tp::dstar

@@ -40,6 +40,7 @@ void VdDStarLite::configure(const PlannerContext& c) {
                                  c.map->geometry().resolution());
   footprint_reach_ = footprint.reach();
   sweep_ = dstar::LatticeSweepIndex(*lattice_, c.map->geometry(), footprint);
+  costs_ = std::make_unique<LatticeEdgeCosts>(*lattice_, *c.evaluator, c.vehicle);
 }
 
 void VdDStarLite::setBackbone(const Path& backbone, const Pose2&) {
@@ -69,9 +70,13 @@ std::vector<CellRegion> VdDStarLite::clipToWindow(const std::vector<CellRegion>&
 void VdDStarLite::onMapUpdate(const std::vector<CellRegion>& changed) {
   const auto t0 = Clock::now();
   if (!backbone_) return;
+  costs_->refreshLayers();  // the evaluator has seen the change: layers may have been added
   const std::vector<std::size_t> moved = backbone_->update(changed);
   if (search_) {
-    pending_edges_ += search_->onCellsChanged(clipToWindow(changed), sweep_);
+    const std::size_t repriced = search_->repricedEdges(), stale = search_->staleEdges();
+    search_->onCellsChanged(clipToWindow(changed), sweep_);
+    pending_edges_ += search_->repricedEdges() - repriced;
+    pending_stale_ += search_->staleEdges() - stale;
     for (std::size_t k : moved) {
       const auto& node = backbone_->nodes()[k];
       if (k >= first_goal_ && node_of_.count(node.state) && node_of_.at(node.state) == k)
@@ -103,14 +108,12 @@ bool VdDStarLite::needsNewSearch(const LatticeState& start) const {
 }
 
 void VdDStarLite::startSearch(const LatticeState& start, std::size_t first_goal) {
-  const StateLattice& lattice = *lattice_;
-  const EdgeEvaluator& evaluator = *context_.evaluator;
-  const Pose2 p = lattice.pose(start);
+  const Pose2 p = lattice_->pose(start);
+  costs_->refreshLayers();
+  const LatticeEdgeCosts* costs = costs_.get();
   search_ = std::make_unique<dstar::LatticeDStarLite>(
-      lattice,
-      [&lattice, &evaluator](const LatticeState& s, const LatticePrimitive& prim) {
-        return evaluator.evaluate(lattice.motion(s, prim)).cost;
-      },
+      *lattice_,
+      [costs](const LatticeState& s, const LatticePrimitive& prim) { return costs->cost(s, prim); },
       dstar::SearchWindow{p.x, p.y, horizon_}, start);
   node_of_.clear();
   first_goal_ = first_goal;
@@ -168,6 +171,7 @@ RepairResult VdDStarLite::repair(const RepairRequest& request) {
   budget.start();
   const std::uint64_t e0 = search_->engine().expansions();
   const std::uint64_t v0 = search_->graph().evaluations();
+  const std::uint64_t f0 = costs_->fallbackEvaluations();
   const bool done = search_->compute([&] {
     return budget.cancelled() || budget.timeUp() ||
            (max_expansions_ && search_->engine().expansions() - e0 >= max_expansions_) ||
@@ -175,11 +179,14 @@ RepairResult VdDStarLite::repair(const RepairRequest& request) {
   });
   result.stats["expansions"] = double(search_->engine().expansions() - e0);
   result.stats["updated_edges"] = double(pending_edges_);
+  result.stats["stale_edges"] = double(pending_stale_);
   result.stats["update_ms"] = pending_update_ms_;
   result.stats["edge_evaluations"] = double(search_->graph().evaluations() - v0);
+  // Of those, priced by the evaluator itself (no stencil, near obstacles or the border).
+  result.stats["evaluator_evaluations"] = double(costs_->fallbackEvaluations() - f0);
   result.stats["vertices"] = double(search_->graph().vertexCount());
   result.stats["restarted"] = restart ? 1.0 : 0.0;
-  pending_edges_ = 0;
+  pending_edges_ = pending_stale_ = 0;
   pending_update_ms_ = 0.0;
   if (!done) {
     result.status = budget.cancelled()

@@ -6,6 +6,7 @@
 #include "backbone_goals.hpp"
 #include "lattice_dstar_lite.hpp"
 #include "lattice_sweep_index.hpp"
+#include "tp/cost/lattice_edge_costs.hpp"
 #include "tp/plugins/local_repairer.hpp"
 
 namespace tp::plugins {
@@ -41,12 +42,13 @@ class VdDStarLite final : public LocalRepairer {
   std::uint64_t max_expansions_ = 0;
   int footprint_reach_ = 0;
   dstar::LatticeSweepIndex sweep_;
+  std::unique_ptr<LatticeEdgeCosts> costs_;  // J(e) of lattice edges (the evaluator's, faster)
   std::optional<dstar::BackboneGoals> backbone_;
   std::unordered_map<LatticeState, std::size_t, LatticeStateHash> node_of_;  // goal -> node
   std::unique_ptr<dstar::LatticeDStarLite> search_;
   std::size_t first_goal_ = 0;  // nodes before it are behind the vehicle
   // Work done by onMapUpdate since the last repair, reported with it.
-  std::size_t pending_edges_ = 0;
+  std::size_t pending_edges_ = 0, pending_stale_ = 0;
   double pending_update_ms_ = 0.0;
 };
 

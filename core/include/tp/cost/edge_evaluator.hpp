@@ -53,6 +53,10 @@ class EdgeEvaluator {
   void onMapChanged(const std::map<std::string, CellRegion>& changed);
 
   const TerrainMap& map() const { return *map_; }
+  // What J(e) is made of, for precomputed forms of it (LatticeEdgeCosts).
+  const CostModel& costModel() const { return *model_; }
+  const EdgeEvaluatorParams& params() const { return params_; }
+  const FootprintTable& footprint() const { return footprint_; }
 
  private:
   struct RasterTerm {
