@@ -64,4 +64,21 @@ CommandResult runCommand(const std::string& command) {
   return r;
 }
 
+const char* const kVehicle = R"(name: testcar
+drive: differential
+mass_kg: 17.0
+wheels: 4
+wheel_radius_m: 0.098
+tyre_width_m: 0.04
+wheelbase_m: 0.26
+track_m: 0.38
+footprint_length_m: 0.5
+footprint_width_m: 0.43
+min_turning_radius_m: 0.5
+speed_mps: 1.0
+pitch_limit_rad: 0.52
+roll_limit_rad: 0.44
+sinkage_limit: 0.8
+)";
+
 }  // namespace tp::test

@@ -36,4 +36,8 @@ struct CommandResult {
 };
 CommandResult runCommand(const std::string& command);
 
+// A vehicle file's text: a Jackal-sized differential-drive test car (R_min 0.5 m), for tests
+// that write their own vehicle.yaml.
+extern const char* const kVehicle;
+
 }  // namespace tp::test

@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "tp/motion/primitive_sampler.hpp"
+#include "tp/ompl/primitive_reversal.hpp"
 
 namespace tp::ompl_bridge {
 
@@ -67,6 +68,13 @@ Primitive PrimitiveStateSpace::primitive(const ob::State* from, const ob::State*
     last_motion = {this, a, b, std::move(*p)};
   }
   return last_motion.primitive;
+}
+
+Primitive PrimitiveStateSpace::drivenPrimitive(const ob::State* from, const ob::State* to) const {
+  Primitive p = primitive(from, to);
+  if (!steersCanonically(pose(from), pose(to))) p = reversedPrimitive(p);
+  p.start = pose(from);
+  return p;
 }
 
 void PrimitiveStateSpace::interpolate(const ob::State* from, const ob::State* to, double t,

@@ -131,6 +131,31 @@ std::optional<ParamValue> convertList(const YamlNode& value, const ParamSpec& sp
   return out;
 }
 
+// A mapping of scalars, kept as their text: the consumer (e.g. an OMPL ParamSet) parses them.
+std::optional<ParamValue> convertStringMap(const YamlNode& value, const ParamSpec& spec,
+                                           const std::string& section, Diagnostics& diags) {
+  if (!value.node.IsMap()) {
+    diags.error(value.mark(), expected(spec, section, value.node, "a mapping of key: value"));
+    return std::nullopt;
+  }
+  StringMap out;
+  bool ok = true;
+  for (const auto& kv : value.node) {
+    const YamlNode key{kv.first, value.file}, item{kv.second, value.file};
+    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+    const std::string what = section + "." + spec.name + "." + k;
+    if (!kv.first.IsScalar() || !kv.second.IsScalar()) {
+      diags.error(item.mark(), what + ": expected a scalar value, got " + describeNode(kv.second));
+      ok = false;
+    } else if (!out.emplace(k, kv.second.Scalar()).second) {
+      diags.error(key.mark(), what + ": duplicate key");
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
 }  // namespace
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
@@ -161,6 +186,8 @@ std::optional<ParamValue> convertParam(const YamlNode& value, const ParamSpec& s
       return convertList<double>(value, spec, section, diags);
     case ParamType::string_list:
       return convertList<std::string>(value, spec, section, diags);
+    case ParamType::string_map:
+      return convertStringMap(value, spec, section, diags);
   }
   return std::nullopt;
 }

@@ -41,6 +41,8 @@ const char* toString(ParamType t) {
       return "number_list";
     case ParamType::string_list:
       return "string_list";
+    case ParamType::string_map:
+      return "string_map";
   }
   return "?";
 }
@@ -56,6 +58,11 @@ std::string formatParamValue(const ParamValue& v) {
     }
     std::string operator()(const std::vector<std::string>& l) const {
       return "[" + joinList(l, ", ") + "]";
+    }
+    std::string operator()(const StringMap& m) const {
+      std::string s;
+      for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + k + ": " + v;
+      return "{" + s + "}";
     }
   };
   return std::visit(Visitor{}, v);
@@ -114,6 +121,12 @@ ParamSpec numberListParam(std::string name, std::optional<std::vector<double>> d
 ParamSpec stringListParam(std::string name, std::optional<std::vector<std::string>> def,
                           std::string doc) {
   ParamSpec s{std::move(name), ParamType::string_list, {}, "", {}, {}, {}, {}, std::move(doc)};
+  if (def) s.default_value = *def;
+  return s;
+}
+
+ParamSpec stringMapParam(std::string name, std::optional<StringMap> def, std::string doc) {
+  ParamSpec s{std::move(name), ParamType::string_map, {}, "", {}, {}, {}, {}, std::move(doc)};
   if (def) s.default_value = *def;
   return s;
 }

@@ -50,6 +50,9 @@ const std::vector<double>& ParamValues::numberList(const std::string& name) cons
 const std::vector<std::string>& ParamValues::stringList(const std::string& name) const {
   return typed<std::vector<std::string>>(get(name), name, "string_list");
 }
+const StringMap& ParamValues::stringMap(const std::string& name) const {
+  return typed<StringMap>(get(name), name, "string_map");
+}
 
 SourceMark ParamValues::where(const std::string& name) const {
   auto it = marks_.find(name);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <variant>
@@ -8,13 +9,16 @@
 
 namespace tp {
 
-enum class ParamType { boolean, integer, number, string, number_list, string_list };
+enum class ParamType { boolean, integer, number, string, number_list, string_list, string_map };
 
 const char* toString(ParamType t);
 
 // A parameter value. Integers are kept apart from numbers so that "iterations: 2.5" is an error.
+// A string map holds a mapping of scalars as their YAML text, for parameters that a plugin
+// passes through to a library which checks them itself (an OMPL planner's ParamSet).
+using StringMap = std::map<std::string, std::string>;
 using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
-                                std::vector<std::string>>;
+                                std::vector<std::string>, StringMap>;
 
 // One declared parameter: what a plugin (or a core section) accepts, with its unit and range.
 // Modelled on OMPL's ParamSet, plus the unit and doc that a user needs to write the YAML.
@@ -49,5 +53,6 @@ ParamSpec numberListParam(std::string name, std::optional<std::vector<double>> d
                           std::optional<double> min, std::optional<double> max, std::string doc);
 ParamSpec stringListParam(std::string name, std::optional<std::vector<std::string>> def,
                           std::string doc);
+ParamSpec stringMapParam(std::string name, std::optional<StringMap> def, std::string doc);
 
 }  // namespace tp

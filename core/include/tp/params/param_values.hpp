@@ -28,6 +28,7 @@ class ParamValues {
   const std::string& string(const std::string& name) const;
   const std::vector<double>& numberList(const std::string& name) const;
   const std::vector<std::string>& stringList(const std::string& name) const;
+  const StringMap& stringMap(const std::string& name) const;
   // Where the value was written (empty file for defaults), to point later errors at the YAML.
   SourceMark where(const std::string& name) const;
 

@@ -32,8 +32,12 @@ class PrimitiveStateSpace : public ompl::base::SE2StateSpace {
   void sanityChecks() const override;
 
   const PrimitiveSet& primitives() const { return *primitives_; }
-  // The primitive that interpolate() drives from `from` to `to`.
+  // The primitive that interpolate() drives from `from` to `to`, as steered: for a set that
+  // reverses it may start at `to` (canonical direction, see steersCanonically()). Its poses,
+  // and so its admissibility and J, do not depend on the direction it is driven.
   Primitive primitive(const ompl::base::State* from, const ompl::base::State* to) const;
+  // The same motion in driving order: starts at `from` (exactly) and ends at `to`.
+  Primitive drivenPrimitive(const ompl::base::State* from, const ompl::base::State* to) const;
 
   static Pose2 pose(const ompl::base::State* state);
   static void setPose(ompl::base::State* state, const Pose2& pose);
