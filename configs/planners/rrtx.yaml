@@ -3,21 +3,6 @@
 # The same geometric metric as rrt_star_geometric.yaml: Dubins steering, path length, obstacles
 # only. The default scenario comes from ../default.yaml.
 include: ../default.yaml
-# Restated from ../default.yaml: a plugin's relative file parameter (the soil table) resolves
-# against the top-level config's directory, not the included file's, so `soils/paper.yaml`
-# from default.yaml would be looked for in configs/planners/.
-cost_terms:
-  - type: soil_bekker
-    weight: 1.0
-    table: ../soils/paper.yaml
-    model: bekker
-    estimate: ucb
-  - type: slope
-    weight: 1.0
-    tau_slope: 1.0
-  - type: attitude
-    weight: 1.0
-    penalty_start: 0.6
 primitives:
   type: dubins
 global_planner:

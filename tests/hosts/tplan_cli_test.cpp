@@ -39,6 +39,18 @@ TEST(TplanCli, ValidateAcceptsTheDefaultConfig) {
   EXPECT_THAT(r.out, HasSubstr("ok"));
 }
 
+// Every pipeline config the project ships validates, in one call (several files at once).
+TEST(TplanCli, ValidateAcceptsEveryShippedConfigAtOnce) {
+  std::string files;
+  for (const char* dir : {"configs", "configs/planners", "configs/primitives"})
+    for (const auto& e : fs::directory_iterator(test::sourceDir() + "/" + dir))
+      if (e.path().extension() == ".yaml") files += " " + e.path().string();
+  const auto r = test::runCommand(tplan("validate" + files));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("rrtx.yaml: ok"));
+  EXPECT_THAT(r.out, HasSubstr("hybrid.yaml: ok"));
+}
+
 TEST(TplanCli, ValidateReportsThreeMistakesWithLineAndColumnAndExits2) {
   test::TempDir dir;
   std::ifstream in(test::sourceDir() + "/configs/default.yaml");

@@ -8,7 +8,10 @@ PluginContext pluginContext(const PipelineConfig& config, const PluginSlot& slot
   c.params = slot.params;
   c.vehicle = config.vehicle;
   c.seed = config.seed;
-  c.config_dir = config.file.parent_path();
+  // Relative file parameters resolve against the file that declares the slot, which may be an
+  // included one (docs/configuration.md).
+  c.config_dir = slot.where.file.empty() ? config.file.parent_path()
+                                         : std::filesystem::path(slot.where.file).parent_path();
   return c;
 }
 

@@ -1,6 +1,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "config_test_support.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
 
@@ -27,6 +30,23 @@ TEST(PipelineAssembly, AConfigureThatThrowsNamesTheConfigSection) {
                                     "(fixture_throwing_configure) configure failed: fixture "
                                     "configure rejects everything"));
   }
+}
+
+// A soil table named relative to an included scenario file is found beside that file, not
+// beside the config that includes it (docs/configuration.md).
+TEST(PipelineAssembly, RelativeFileParametersResolveAgainstTheFileThatDeclaresThem) {
+  test::TempDir dir;
+  std::ifstream table(test::sourceDir() + "/configs/soils/paper.yaml");
+  dir.write("base/soils/table.yaml", std::string(std::istreambuf_iterator<char>(table), {}));
+  dir.write("base/vehicles/test.yaml", test::kTestVehicle);
+  dir.write("base/scenario.yaml",
+            "vehicle: {include: vehicles/test.yaml}\n" + std::string(test::kSmallMap) +
+                "cost_terms: [{type: soil_bekker, table: soils/table.yaml}]\n");
+  const auto file = dir.write("runs/top.yaml", "include: ../base/scenario.yaml\nseed: 4\n");
+  PluginRegistry registry;
+  registry.addDirectory(test::pluginDir());
+  const AssembledPipeline p = assemblePipeline(loadPipelineConfig(file, registry), registry);
+  EXPECT_TRUE(p.map->hasFloatLayer("c_soil"));
 }
 
 TEST(PipelineAssembly, BuildsTheMapAndRunsTheCostTerms) {
