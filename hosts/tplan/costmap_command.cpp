@@ -15,12 +15,13 @@
 #include "tp/config/pipeline_config.hpp"
 #include "tp/io/geotiff_io.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
+#include "tp/plan/stopwatch.hpp"
 
 namespace tp::cli {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 using nlohmann::json;
 
 struct Options {
@@ -29,10 +30,6 @@ struct Options {
   std::optional<std::uint64_t> seed;
   std::optional<std::uint64_t> soil_seed;  // --soil-from-synthetic
 };
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // The cost model checks that the map provides what its terms read; a bare DEM has no soil, and
 // the core's message cannot know that this command has a way out.

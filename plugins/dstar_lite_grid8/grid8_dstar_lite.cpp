@@ -5,18 +5,12 @@
 
 #include "tp/cost/cost_model.hpp"
 #include "tp/map/terrain_map.hpp"
+#include "tp/plan/stopwatch.hpp"
 #include "tp/plugins/plugin_export.hpp"
 
 namespace tp::plugins {
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-}  // namespace
+using Clock = SteadyClock;
 
 ParamSchema DStarLiteGrid8::schema() {
   return {

@@ -12,6 +12,7 @@
 #include "termination.hpp"
 #include "tp/ompl/ompl_log.hpp"
 #include "tp/ompl/ompl_seed.hpp"
+#include "tp/plan/plan_endpoints.hpp"
 #include "tp/plugins/plugin_export.hpp"
 
 namespace tp::plugins {
@@ -136,18 +137,7 @@ std::string OmplPlanner::plannerLabel(const ob::Planner& planner) const {
 }
 
 std::optional<PlanStatus> OmplPlanner::checkEndpoints(const PlanRequest& r) const {
-  const GridGeometry& g = context_.map->geometry();
-  if (!g.containsWorld(r.start.position()))
-    return PlanStatus{PlanOutcome::start_off_map, "the start is off the map"};
-  if (!g.containsWorld(r.goal.position()))
-    return PlanStatus{PlanOutcome::goal_off_map, "the goal is off the map"};
-  const auto s = validity().checkPose(r.start);
-  if (!s.admissible)
-    return PlanStatus{PlanOutcome::start_lethal, "the start is not drivable: " + s.reason};
-  const auto e = validity().checkPose(r.goal);
-  if (!e.admissible)
-    return PlanStatus{PlanOutcome::goal_lethal, "the goal is not drivable: " + e.reason};
-  return std::nullopt;
+  return checkPlanEndpoints(validity(), r.start, r.goal);
 }
 
 // One plan() call. Members are built in order: the problem, then the planner on it.

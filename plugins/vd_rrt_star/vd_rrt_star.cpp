@@ -5,6 +5,7 @@
 
 #include "tp/motion/primitive_sampler.hpp"
 #include "tp/motion/state_lattice.hpp"
+#include "tp/plan/plan_endpoints.hpp"
 #include "tp/plugins/plugin_export.hpp"
 
 namespace tp::plugins {
@@ -117,18 +118,7 @@ double VdRrtStar::sampleHeading(const Pose2& from, const Pose2& q) {
 }
 
 std::optional<PlanStatus> VdRrtStar::checkEndpoints(const PlanRequest& r) const {
-  const GridGeometry& g = context_.map->geometry();
-  if (!g.containsWorld(r.start.position()))
-    return PlanStatus{PlanOutcome::start_off_map, "the start is off the map"};
-  if (!g.containsWorld(r.goal.position()))
-    return PlanStatus{PlanOutcome::goal_off_map, "the goal is off the map"};
-  const auto s = context_.evaluator->checkPose(r.start);
-  if (!s.admissible)
-    return PlanStatus{PlanOutcome::start_lethal, "the start is not drivable: " + s.reason};
-  const auto e = context_.evaluator->checkPose(r.goal);
-  if (!e.admissible)
-    return PlanStatus{PlanOutcome::goal_lethal, "the goal is not drivable: " + e.reason};
-  return std::nullopt;
+  return checkPlanEndpoints(*context_.evaluator, r.start, r.goal);
 }
 
 namespace {

@@ -1,4 +1,5 @@
 #include "tp/pipeline/hybrid_pipeline.hpp"
+#include "tp/plan/stopwatch.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,10 +12,7 @@ namespace tp {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = SteadyClock;
 
 // Pieces of the committed path are at most this long, so that a map change re-prices little.
 constexpr double kPieceLength = 2.0;
