@@ -12,7 +12,7 @@ add_subdirectory(fixtures)
 # One test binary per tree that tests/ mirrors: core/, plugins/, hosts/.
 function(tp_add_test_binary name dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
-  add_executable(${name} ${sources} support/test_support.cpp)
+  add_executable(${name} ${sources} support/test_support.cpp support/test_pipeline.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE tp_core GTest::gtest_main GTest::gmock yaml-cpp GDAL::GDAL
                         nlohmann_json::nlohmann_json ${ARGN})

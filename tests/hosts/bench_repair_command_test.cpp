@@ -23,7 +23,9 @@ std::string config(const test::TempDir& dir, const std::string& extra = "") {
                  "primitives: {type: dubins, lattice_resolution_m: 0.5, heading_bins: 16}\n"
                  "global_planner: {type: vd_rrt_star, max_iterations: 4000}\n"
                  "local_repairer: {type: vd_dstar_lite}\n"
-                 "start: [3, 12, 0]\ngoal: [37, 12, 0]\n" +
+                 "start: [3, 12, 0]\ngoal: [37, 12, 0]\n"
+                 // Budgets no machine runs out of (the sanitizer build is ten times slower).
+                 "hybrid: {repair_time_s: 60, reseed_time_s: 60}\n" +
                  extra)
       .string();
 }

@@ -6,6 +6,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include "../ompl_bridge/solver_primitive_set.hpp"
 #include "motion_test_pairs.hpp"
 #include "tp/motion/dubins_solver.hpp"
 #include "tp/motion/lattice_generator.hpp"
@@ -19,35 +20,11 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-// A primitive set straight from the solvers, so that the bridge is tested without plugins.
-template <class Solver, bool kReverse>
-class SolverSet : public PrimitiveSet {
- public:
-  explicit SolverSet(double r) : solver_(r), lattice_(generateLattice({0.5, 16, 2}, r, kReverse)) {}
-  void configure(const PluginContext&) override {}
-  double turningRadius() const override { return solver_.turningRadius(); }
-  bool allowsReverse() const override { return kReverse; }
-  std::optional<Primitive> steer(const Pose2& a, const Pose2& b) const override {
-    return solver_.primitive(a, b);
-  }
-  double distance(const Pose2& a, const Pose2& b) const override { return solver_.distance(a, b); }
-  const StateLattice& lattice() const override { return lattice_; }
-
- private:
-  Solver solver_;
-  StateLattice lattice_;
-};
-
-using DubinsSet = SolverSet<DubinsSolver, false>;
-using ReedsSheppSet = SolverSet<ReedsSheppSolver, true>;
+using DubinsSet = test::DubinsPrimitiveSet;
+using ReedsSheppSet = test::ReedsSheppPrimitiveSet;
 
 std::shared_ptr<ompl_bridge::PrimitiveStateSpace> spaceOf(std::shared_ptr<const PrimitiveSet> set) {
-  auto space = std::make_shared<ompl_bridge::PrimitiveStateSpace>(std::move(set));
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0.0);
-  bounds.setHigh(100.0);
-  space->setBounds(bounds);
-  return space;
+  return test::boundedSpace(std::move(set));
 }
 
 TEST(PrimitiveStateSpace, FlagsAreHonest) {

@@ -66,6 +66,10 @@ struct World {
 
 const Pose2 kStart{3, 12, 0}, kGoal{37, 12, 0};
 
+// The defaults, with budgets no test machine can run out of (the sanitizer build is ten times
+// slower): what happens must not depend on the machine's speed.
+const HybridParams kParams{0.02, 1.0, 60.0, 60.0};
+
 // The committed path, independently of the pipeline: consecutive samples are joined by the arc
 // of the sample's curvature (|kappa| <= 1/R_min), also across the splice points, and the
 // edge evaluator accepts all of it.
@@ -100,7 +104,7 @@ double minDistance(const Path& path, double x, double y) {
 
 TEST(HybridPipeline, APostOnThePathIsRepairedAroundAndTheDetourRejoinsTheBackbone) {
   World w(config());
-  HybridPipeline h(w.p, HybridParams{});
+  HybridPipeline h(w.p, kParams);
   const TickResult seeded = h.start(kStart, kGoal);
   ASSERT_EQ(seeded.action, HybridAction::seeded) << seeded.status.message;
   const Path backbone = h.committed();
@@ -126,7 +130,7 @@ TEST(HybridPipeline, APostOnThePathIsRepairedAroundAndTheDetourRejoinsTheBackbon
 
 TEST(HybridPipeline, TwoSuccessiveObstaclesAreRepairedOneAfterTheOther) {
   World w(config());
-  HybridPipeline h(w.p, HybridParams{});
+  HybridPipeline h(w.p, kParams);
   ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
   // First a fence across the path, then a depression beside the detour: the second repair
   // squeezes through what is left (the paper's second vignette).
@@ -151,7 +155,7 @@ TEST(HybridPipeline, TwoSuccessiveObstaclesAreRepairedOneAfterTheOther) {
 
 TEST(HybridPipeline, AWallBeyondTheRepairHorizonForcesAGlobalReseed) {
   World w(config(", horizon_m: 6"));
-  HybridPipeline h(w.p, HybridParams{});
+  HybridPipeline h(w.p, kParams);
   ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
   // A wall across the corridor at x = 20 m with a gap only near the north edge, far outside
   // the 6 m repair window.
@@ -165,7 +169,7 @@ TEST(HybridPipeline, AWallBeyondTheRepairHorizonForcesAGlobalReseed) {
 
 TEST(HybridPipeline, AClosedBoxAroundTheGoalStopsTheVehicleWithTheReason) {
   World w(config());
-  HybridPipeline h(w.p, HybridParams{});
+  HybridPipeline h(w.p, kParams);
   ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
   const TickResult r = h.tick(0.01, kStart, {w.fill(layers::kOccupancy, [](double x, double y) {
                                 const double d =
@@ -181,7 +185,7 @@ TEST(HybridPipeline, AClosedBoxAroundTheGoalStopsTheVehicleWithTheReason) {
 
 TEST(HybridPipeline, ACostRiseAboveEpsilonTriggersARepairWithoutAnyLethalCell) {
   World w(config());
-  HybridPipeline h(w.p, HybridParams{});
+  HybridPipeline h(w.p, kParams);
   ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
   // A 0.3-slope ridge across the whole map: c_slope = 0.3 over 10 m of a ~34 m path.
   const TickResult r =
@@ -195,7 +199,7 @@ TEST(HybridPipeline, ACostRiseAboveEpsilonTriggersARepairWithoutAnyLethalCell) {
 
 TEST(HybridPipeline, ABackboneFromElsewhereIsRecheckedBeforeItIsDriven) {
   World w(config());
-  HybridPipeline h(w.p, HybridParams{});
+  HybridPipeline h(w.p, kParams);
   ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
   const Path backbone = h.committed();
   const PathSample& mid = at(backbone, 12.0);

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "obstacle_evaluator.hpp"
-#include "test_support.hpp"
+#include "test_pipeline.hpp"
 #include "tp/config/pipeline_config.hpp"
 #include "tp/geometry/arc_motion.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
@@ -14,7 +14,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-using test::kVehicle;
 constexpr double kRMin = 0.5;
 
 // A flat 30 m x 30 m world; `planner` is spliced into the global_planner section.
@@ -31,11 +30,7 @@ std::string config(const std::string& planner, const std::string& primitives = "
 
 AssembledPipeline assemble(const test::TempDir& dir, const std::string& text,
                            const MapEdit& edit = {}) {
-  dir.write("vehicle.yaml", kVehicle);
-  const auto file = dir.write("config.yaml", text);
-  PluginRegistry registry;
-  registry.addDirectory(test::pluginDir());
-  return assemblePipeline(loadPipelineConfig(file, registry), registry, edit);
+  return test::assembleTestPipeline(dir, text, edit);
 }
 
 PlanRequest request(Pose2 start, Pose2 goal, std::uint64_t iterations = UINT64_MAX,

@@ -2,14 +2,12 @@
 
 #include <cmath>
 
-#include "test_support.hpp"
+#include "test_pipeline.hpp"
 #include "tp/geometry/arc_motion.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
 
 namespace tp {
 namespace {
-
-using test::kVehicle;
 
 // A flat, cost-free 30 m x 30 m world (no soil term, slope 0, no obstacles) unless `extra`
 // changes the map.
@@ -26,11 +24,7 @@ std::string config(const std::string& planner_extra = "", const std::string& map
 
 AssembledPipeline assemble(const test::TempDir& dir, const std::string& text,
                            const MapEdit& edit = {}) {
-  dir.write("vehicle.yaml", kVehicle);
-  const auto file = dir.write("config.yaml", text);
-  PluginRegistry registry;
-  registry.addDirectory(test::pluginDir());
-  return assemblePipeline(loadPipelineConfig(file, registry), registry, edit);
+  return test::assembleTestPipeline(dir, text, edit);
 }
 
 PlanRequest request(Pose2 start, Pose2 goal, double seconds,
