@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "sample_stats.hpp"
 #include "tp/config/pipeline_config.hpp"
+#include "tp/motion/path_on_lattice.hpp"
 #include "tp/motion/path_primitive.hpp"
 #include "tp/pipeline/hybrid_pipeline.hpp"
 #include "tp/pipeline/plugin_factory.hpp"
@@ -39,10 +40,6 @@ std::size_t sampleAt(const Path& path, double s) {
   return i;
 }
 
-bool samePose(const Pose2& a, const Pose2& b) {
-  return std::hypot(a.x - b.x, a.y - b.y) < 1e-6 && std::abs(wrapAngle(a.yaw - b.yaw)) < 1e-6;
-}
-
 // Writes `value` into the occupancy cells within `radius` of `centre`; returns the change and
 // what was there before.
 MapChange setObstacle(TerrainMap& map, const Pose2& centre, double radius,
@@ -64,16 +61,6 @@ MapChange setObstacle(TerrainMap& map, const Pose2& centre, double radius,
         occ(ix, iy) = 1.0f;
     }
   return {layers::kOccupancy, region};
-}
-
-// The first backbone sample on a lattice state at least `ahead` past sample i.
-std::size_t spliceIndex(const StateLattice& lattice, const Path& path, std::size_t i,
-                        double ahead) {
-  for (std::size_t k = i; k < path.size(); ++k)
-    if (path[k].s >= path[i].s + ahead &&
-        samePose(path[k].pose, lattice.pose(lattice.nearestState(path[k].pose))))
-      return k;
-  return path.size();
 }
 
 Trial runTrial(const PipelineConfig& config, AssembledPipeline& p, HybridPipeline& h,
@@ -99,10 +86,10 @@ Trial runTrial(const PipelineConfig& config, AssembledPipeline& p, HybridPipelin
     // The repaired cost from the splice state on, against the oracle's from scratch (the
     // repaired path itself is a bound that keeps the oracle's graph small).
     const StateLattice& lattice = p.primitives->lattice();
-    const std::size_t k = spliceIndex(lattice, backbone, vi, params.splice_ahead_m);
+    const std::size_t k = firstLatticeSample(lattice, backbone, vi, params.splice_ahead_m);
     const Path& now = h.committed();
     std::size_t j = 0;
-    while (j < now.size() && !samePose(now[j].pose, backbone[k].pose)) ++j;
+    while (j < now.size() && !posesMeet(now[j].pose, backbone[k].pose)) ++j;
     if (j + 1 < now.size()) {
       const double repaired = p.evaluator->evaluate(primitiveAlong(now, j, now.size() - 1)).cost;
       const double horizon = config.local_repairer->params.has("horizon_m")

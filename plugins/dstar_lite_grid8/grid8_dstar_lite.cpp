@@ -5,6 +5,7 @@
 
 #include "tp/cost/cost_model.hpp"
 #include "tp/map/terrain_map.hpp"
+#include "tp/motion/path_on_lattice.hpp"
 #include "tp/plan/stopwatch.hpp"
 #include "tp/plugins/plugin_export.hpp"
 
@@ -66,13 +67,7 @@ void DStarLiteGrid8::setBackbone(const Path& backbone, const Pose2&) {
 }
 
 std::size_t DStarLiteGrid8::nearestSample(const Pose2& pose) const {
-  std::size_t best = 0;
-  double best_d = INFINITY;
-  for (std::size_t i = 0; i < backbone_.size(); ++i) {
-    const double d = std::hypot(backbone_[i].pose.x - pose.x, backbone_[i].pose.y - pose.y);
-    if (d < best_d) best_d = d, best = i;
-  }
-  return best;
+  return tp::nearestSample(backbone_, pose);
 }
 
 // Terminal cost of each backbone cell ahead of the vehicle: the backbone's remaining length

@@ -1,5 +1,7 @@
 #include "backbone_goals.hpp"
 
+#include "tp/motion/path_on_lattice.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,9 +13,7 @@ BackboneGoals::BackboneGoals(Path backbone, const StateLattice& lattice,
   for (std::size_t i = 0; i < backbone_.size(); ++i) {
     const Pose2& q = backbone_[i].pose;
     const LatticeState s = lattice.nearestState(q);
-    const Pose2 p = lattice.pose(s);
-    if (std::hypot(p.x - q.x, p.y - q.y) > 1e-6 || std::abs(wrapAngle(p.yaw - q.yaw)) > 1e-6)
-      continue;
+    if (!posesMeet(q, lattice.pose(s))) continue;
     if (!nodes_.empty() && nodes_.back().state == s) continue;  // a repeated sample
     nodes_.push_back({i, s, 0.0});
   }
@@ -77,13 +77,7 @@ std::vector<std::size_t> BackboneGoals::update(const std::vector<CellRegion>& ch
 }
 
 std::size_t BackboneGoals::nearestSample(const Pose2& pose) const {
-  std::size_t best = 0;
-  double best_d = INFINITY;
-  for (std::size_t i = 0; i < backbone_.size(); ++i) {
-    const double d = std::hypot(backbone_[i].pose.x - pose.x, backbone_[i].pose.y - pose.y);
-    if (d < best_d) best_d = d, best = i;
-  }
-  return best;
+  return tp::nearestSample(backbone_, pose);
 }
 
 std::size_t BackboneGoals::nodeAhead(const Pose2& pose) const {

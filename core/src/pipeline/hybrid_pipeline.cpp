@@ -1,4 +1,5 @@
 #include "tp/pipeline/hybrid_pipeline.hpp"
+#include "tp/motion/path_on_lattice.hpp"
 #include "tp/plan/stopwatch.hpp"
 
 #include <algorithm>
@@ -16,13 +17,6 @@ using Clock = SteadyClock;
 
 // Pieces of the committed path are at most this long, so that a map change re-prices little.
 constexpr double kPieceLength = 2.0;
-// Poses closer than this (m, rad) are the same state: splice points must meet exactly.
-constexpr double kJoinTolerance = 1e-6;
-
-bool samePose(const Pose2& a, const Pose2& b) {
-  return std::hypot(a.x - b.x, a.y - b.y) < kJoinTolerance &&
-         std::abs(wrapAngle(a.yaw - b.yaw)) < kJoinTolerance;
-}
 
 // `tail` appended to `head`, whose last sample is `tail`'s first; arc length continues.
 void append(Path& head, const Path& tail, std::size_t from) {
@@ -143,14 +137,7 @@ void HybridPipeline::reprice(std::size_t first, std::size_t last) {
 
 void HybridPipeline::advance(const Pose2& vehicle, double window_m) {
   // The vehicle moves forward along the path: search a few metres ahead of the last match.
-  double best = INFINITY;
-  std::size_t best_i = progress_;
-  for (std::size_t i = progress_; i < committed_.size(); ++i) {
-    if (committed_[i].s - committed_[progress_].s > window_m) break;
-    const double d = std::hypot(committed_[i].pose.x - vehicle.x, committed_[i].pose.y - vehicle.y);
-    if (d < best) best = d, best_i = i;
-  }
-  progress_ = best_i;
+  progress_ = nearestSample(committed_, vehicle, progress_, window_m);
 }
 
 std::string HybridPipeline::checkAhead(const std::vector<CellRegion>& changed) {
@@ -176,14 +163,8 @@ std::string HybridPipeline::checkAhead(const std::vector<CellRegion>& changed) {
 }
 
 std::size_t HybridPipeline::spliceIndex() const {
-  const StateLattice& lattice = p_->primitives->lattice();
-  const double from_s = committed_[progress_].s + params_.splice_ahead_m;
-  for (std::size_t i = progress_; i < committed_.size(); ++i) {
-    if (committed_[i].s < from_s) continue;
-    const Pose2& q = committed_[i].pose;
-    if (samePose(q, lattice.pose(lattice.nearestState(q)))) return i;
-  }
-  return committed_.size();
+  return firstLatticeSample(p_->primitives->lattice(), committed_, progress_,
+                            params_.splice_ahead_m);
 }
 
 void HybridPipeline::repairOrReseed(const Pose2& vehicle, TickResult& r) {
@@ -212,8 +193,8 @@ std::string HybridPipeline::tryRepair(TickResult& r) {
   if (!repair.status.ok())
     return std::string(toString(repair.status.outcome)) + ": " + repair.status.message;
   if (repair.detour.empty() || repair.rejoin_index >= backbone_.size() ||
-      !samePose(repair.detour.front().pose, committed_[k].pose) ||
-      !samePose(repair.detour.back().pose, backbone_[repair.rejoin_index].pose))
+      !posesMeet(repair.detour.front().pose, committed_[k].pose) ||
+      !posesMeet(repair.detour.back().pose, backbone_[repair.rejoin_index].pose))
     return "the detour does not join the committed path and the backbone";
   const EdgeEvaluation e =
       p_->evaluator->evaluate(primitiveAlong(repair.detour, 0, repair.detour.size() - 1));

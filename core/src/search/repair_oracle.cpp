@@ -1,4 +1,5 @@
 #include "tp/search/repair_oracle.hpp"
+#include "tp/motion/path_on_lattice.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,17 +10,12 @@ namespace tp::search {
 
 namespace {
 
-bool onLattice(const StateLattice& lattice, const Pose2& q) {
-  const Pose2 s = lattice.pose(lattice.nearestState(q));
-  return std::hypot(s.x - q.x, s.y - q.y) < 1e-6 && std::abs(wrapAngle(s.yaw - q.yaw)) < 1e-6;
-}
-
 // Backbone samples after `from` on lattice states, with the backbone's J to its end.
 std::vector<LatticeGoal> backboneGoals(const StateLattice& lattice, const EdgeEvaluator& evaluator,
                                        const Path& backbone, std::size_t from) {
   std::vector<std::size_t> marks;
   for (std::size_t i = from + 1; i < backbone.size(); ++i)
-    if (onLattice(lattice, backbone[i].pose)) marks.push_back(i);
+    if (onLatticeState(lattice, backbone[i].pose)) marks.push_back(i);
   std::vector<LatticeGoal> goals(marks.size());
   if (marks.empty()) return goals;
   // The backbone's goal need not be a lattice state: the stretch after the last one counts too.
