@@ -42,6 +42,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(octomap REQUIRED)
+# Only the PCL components the hosts use: the full set drags in VTK and Qt (SPEC §1).
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters io)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # OMPL 1.5.2 has no imported target (SPEC §1); wrap it in one. SYSTEM keeps its (and Eigen's)

@@ -1,2 +1,4 @@
 add_subdirectory(common)
+add_subdirectory(perception)
+add_subdirectory(sim)
 add_subdirectory(tplan)

@@ -10,8 +10,14 @@ set(TP_TEST_DEFINITIONS
 add_subdirectory(fixtures)
 
 # One test binary per tree that tests/ mirrors: core/, plugins/, hosts/.
+# `dir` ending in "/" takes only the files directly in it (its sub-folders have binaries of
+# their own); otherwise the whole tree below it.
 function(tp_add_test_binary name dir)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
+  if(dir MATCHES "/$")
+    file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}*.cpp")
+  else()
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
+  endif()
   add_executable(${name} ${sources} support/test_support.cpp support/test_pipeline.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE tp_core GTest::gtest_main GTest::gmock yaml-cpp GDAL::GDAL
@@ -24,7 +30,18 @@ endfunction()
 tp_add_test_binary(tp_core_tests core tp_ompl tp_ompl_bridge)
 get_property(TP_PLUGIN_TEST_LIBRARIES GLOBAL PROPERTY TP_PLUGIN_TEST_LIBRARIES)
 tp_add_test_binary(tp_plugin_tests plugins ${TP_PLUGIN_TEST_LIBRARIES} tp_ompl)
-tp_add_test_binary(tp_host_tests hosts tp_host_common)
+tp_add_test_binary(tp_host_tests hosts/ tp_host_common)
+# The simulator's and the perception's parts, one binary each (hosts/sim/*, hosts/perception).
+foreach(part IN ITEMS sim/world sim/lidar perception sim)
+  string(REPLACE "/" "_" lib "tp_${part}")
+  if(TARGET ${lib})
+    set(dir "hosts/${part}")
+    if(part STREQUAL "sim")
+      set(dir "hosts/sim/")
+    endif()
+    tp_add_test_binary(${lib}_tests ${dir} ${lib})
+  endif()
+endforeach()
 
 # Installs the project into a temporary prefix and builds examples/ against it.
 add_test(NAME out_of_tree_plugin
