@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "tp/config/schema_validation.hpp"
 
@@ -32,6 +33,7 @@ const std::set<std::string> kSections{"vehicle",        "map",        "cost_mode
 struct Loader {
   PluginRegistry& registry;
   Diagnostics& diags;
+  const std::vector<ConfigSection>& host_sections;
   PipelineConfig config;
 
   const YamlEntry* section(const std::vector<YamlEntry>& top, const std::string& name) {
@@ -47,6 +49,8 @@ struct Loader {
   std::optional<PluginSlot> readSlot(const YamlNode& node, PluginKind kind,
                                      const std::string& what);
   void readCostTerms(const YamlEntry& entry);
+  ParamValues readFlatSection(const std::vector<YamlEntry>& top, const std::string& name,
+                              const ParamSchema& schema);
   std::optional<Pose2> pose(const ParamValues& v, const std::string& name);
 };
 
@@ -200,8 +204,18 @@ void Loader::readCostTerms(const YamlEntry& entry) {
   }
 }
 
+// A mapping of scalars checked against `schema`; absent, it takes the schema's defaults.
+ParamValues Loader::readFlatSection(const std::vector<YamlEntry>& top, const std::string& name,
+                                    const ParamSchema& schema) {
+  const YamlEntry* e = section(top, name);
+  if (!e) return ParamValues::defaultsOf(schema);
+  return validateSection(mappingEntries(e->value, name, diags), schema, e->value.mark(), name,
+                         diags);
+}
+
 void Loader::readTopLevel(const YamlNode& root, const std::vector<YamlEntry>& top) {
   std::set<std::string> reserved = kSections;
+  for (const auto& s : host_sections) reserved.insert(s.name);
   const ParamValues values =
       validateSection(top, topLevelSchema(), root.mark(), "config", diags, reserved);
   config.seed = std::uint64_t(values.integer("seed"));
@@ -211,16 +225,10 @@ void Loader::readTopLevel(const YamlNode& root, const std::vector<YamlEntry>& to
   config.goal = pose(values, "goal");
   readVehicle(top, root.mark());
   readMap(top, root.mark());
-  if (const YamlEntry* e = section(top, "cost_model"))
-    config.cost_model = validateSection(mappingEntries(e->value, "cost_model", diags),
-                                        costModelSchema(), e->value.mark(), "cost_model", diags);
-  else
-    config.cost_model = ParamValues::defaultsOf(costModelSchema());
-  if (const YamlEntry* e = section(top, "hybrid"))
-    config.hybrid = validateSection(mappingEntries(e->value, "hybrid", diags), hybridSchema(),
-                                    e->value.mark(), "hybrid", diags);
-  else
-    config.hybrid = ParamValues::defaultsOf(hybridSchema());
+  config.cost_model = readFlatSection(top, "cost_model", costModelSchema());
+  config.hybrid = readFlatSection(top, "hybrid", hybridSchema());
+  for (const auto& s : host_sections)
+    config.host_sections[s.name] = readFlatSection(top, s.name, *s.schema);
   if (const YamlEntry* e = section(top, "cost_terms")) readCostTerms(*e);
   const std::pair<const char*, PluginKind> singles[] = {
       {"primitives", PluginKind::primitive_set},
@@ -262,9 +270,17 @@ const ParamSchema& hybridSchema() {
   return s;
 }
 
-PipelineConfig loadPipelineConfig(const fs::path& file, PluginRegistry& registry) {
+const ParamValues& PipelineConfig::hostSection(const std::string& name) const {
+  const auto it = host_sections.find(name);
+  if (it == host_sections.end())
+    throw std::out_of_range("config section '" + name + "' was not declared by the host");
+  return it->second;
+}
+
+PipelineConfig loadPipelineConfig(const fs::path& file, PluginRegistry& registry,
+                                  const std::vector<ConfigSection>& host_sections) {
   Diagnostics diags;
-  Loader loader{registry, diags, {}};
+  Loader loader{registry, diags, host_sections, {}};
   loader.config.file = file;
   const YamlNode root = loadYamlFile(file, diags);
   if (root.node) {

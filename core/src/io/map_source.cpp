@@ -28,6 +28,11 @@ std::string joined(const std::vector<std::string>& words) {
 
 // ---- synthetic ----
 
+ParamSpec sizeRangeParam(std::string name, const SizeRange& def, std::string doc) {
+  return numberListParam(std::move(name), std::vector<double>{def.min, def.max}, "m", 2, 0.001,
+                         100.0, std::move(doc) + "; 0 < min <= max");
+}
+
 ParamSchema syntheticSchema() {
   const SyntheticTerrainParams d;
   return {
@@ -56,8 +61,32 @@ ParamSchema syntheticSchema() {
                   "fraction of cells covered by obstacles"),
       numberListParam("obstacle_radius_m",
                       std::vector<double>{d.obstacle_radius_min_m, d.obstacle_radius_max_m}, "m", 2,
-                      0.001, 100.0, "[min, max] radius of the round obstacles"),
+                      0.001, 100.0,
+                      "[min, max] radius of the round obstacles (obstacle_mix empty only)"),
+      numberListParam("obstacle_mix", std::vector<double>{}, "1", std::nullopt, 0.0, 1.0,
+                      "shares of the obstacle cells [post, boulder, fence, depression], sum 1; "
+                      "empty: round obstacles of obstacle_radius_m and no obstacle_height layer"),
+      sizeRangeParam("post_radius_m", d.post_radius_m, "[min, max] radius of a post (cylinder)"),
+      sizeRangeParam("post_height_m", d.post_height_m, "[min, max] height of a post"),
+      sizeRangeParam("boulder_radius_m", d.boulder_radius_m, "[min, max] radius of a boulder"),
+      sizeRangeParam("boulder_height_m", d.boulder_height_m,
+                     "[min, max] peak height of a boulder (a dome)"),
+      sizeRangeParam("fence_length_m", d.fence_length_m,
+                     "[min, max] length of a fence (straight, orientation uniform)"),
+      numberParam("fence_thickness_m", d.fence_thickness_m, "m", 0.001, 100.0,
+                  "thickness of a fence; thinner than a cell still leaves no gaps"),
+      numberParam("fence_height_m", d.fence_height_m, "m", 0.001, 100.0, "height of a fence"),
+      sizeRangeParam("depression_radius_m", d.depression_radius_m,
+                     "[min, max] radius of a depression (a round pit, a negative obstacle)"),
+      sizeRangeParam("depression_depth_m", d.depression_depth_m,
+                     "[min, max] depth of a depression, carved into the elevation"),
   };
+}
+
+SizeRange sizeRange(const ParamValues& v, const std::string& name) {
+  const std::vector<double>& r = v.numberList(name);
+  if (r.size() != 2) throw InputError(name + " must be [min, max]");
+  return {r[0], r[1]};
 }
 
 TerrainMap buildSynthetic(const ParamValues& v, const fs::path&, std::uint64_t run_seed) {
@@ -83,6 +112,16 @@ TerrainMap buildSynthetic(const ParamValues& v, const fs::path&, std::uint64_t r
   if (radius.size() != 2) throw InputError("obstacle_radius_m must be [min, max]");
   p.obstacle_radius_min_m = radius[0];
   p.obstacle_radius_max_m = radius[1];
+  p.obstacle_mix = v.numberList("obstacle_mix");
+  p.post_radius_m = sizeRange(v, "post_radius_m");
+  p.post_height_m = sizeRange(v, "post_height_m");
+  p.boulder_radius_m = sizeRange(v, "boulder_radius_m");
+  p.boulder_height_m = sizeRange(v, "boulder_height_m");
+  p.fence_length_m = sizeRange(v, "fence_length_m");
+  p.fence_thickness_m = v.number("fence_thickness_m");
+  p.fence_height_m = v.number("fence_height_m");
+  p.depression_radius_m = sizeRange(v, "depression_radius_m");
+  p.depression_depth_m = sizeRange(v, "depression_depth_m");
   return generateSyntheticTerrain(p);
 }
 
@@ -159,7 +198,7 @@ ParamValues completed(const ParamValues& given, const ParamSchema& schema) {
 
 const std::vector<MapSourceType>& mapSourceTypes() {
   static const std::vector<MapSourceType> types{
-      {"synthetic", "procedural world: Perlin elevation, soil patches, round obstacles",
+      {"synthetic", "procedural world: Perlin elevation, soil patches, obstacles",
        syntheticSchema(), buildSynthetic},
       {"files", "DEM raster with optional soil-label raster and map_server occupancy map",
        filesSchema(), buildFiles},

@@ -2,24 +2,17 @@
 
 #include <algorithm>
 
-#include <chrono>
-
 #include "tp/pipeline/plugin_factory.hpp"
+#include "tp/plan/stopwatch.hpp"
 
 namespace tp {
 
-AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
-                                   const MapEdit& edit_map) {
-  using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  };
-  AssembledPipeline p;
+namespace {
+
+// Everything after the map: cost terms, the fused raster, the evaluator and the plugins.
+void assembleOn(AssembledPipeline& p, const PipelineConfig& config,
+                const PluginRegistry& registry) {
   p.vehicle = config.vehicle;
-  const auto t_map = Clock::now();
-  p.map = std::make_unique<TerrainMap>(buildMap(config.map, config.seed));
-  p.timing_ms["map_build"] = ms(t_map);
-  if (edit_map) edit_map(*p.map);
   std::vector<CostTermInstance> terms;
   for (const auto& slot : config.cost_terms) {
     auto term = makeConfiguredPlugin<CostTerm>(registry, slot, pluginContext(config, slot));
@@ -29,9 +22,9 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   const FusionParams fusion{config.cost_model.number("c_high"),
                             config.cost_model.number("unknown_cost")};
   p.cost_model = std::make_unique<CostModel>(std::move(terms), *p.map, fusion);
-  const auto t_cost = Clock::now();
+  const auto t_cost = SteadyClock::now();
   p.cost_model->updateAll(*p.map);
-  p.timing_ms["cost_update"] = ms(t_cost);
+  p.timing_ms["cost_update"] = msSince(t_cost);
   p.evaluator = std::make_unique<EdgeEvaluator>(
       *p.map, *p.cost_model, config.vehicle,
       EdgeEvaluatorParams{int(config.cost_model.integer("quadrature_order"))});
@@ -44,6 +37,26 @@ AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginReg
   if (config.local_repairer)
     p.local_repairer = makeConfiguredPlugin<LocalRepairer>(
         registry, *config.local_repairer, plannerContext(config, p, *config.local_repairer));
+}
+
+}  // namespace
+
+AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
+                                   const MapEdit& edit_map) {
+  AssembledPipeline p;
+  const auto t_map = SteadyClock::now();
+  p.map = std::make_unique<TerrainMap>(buildMap(config.map, config.seed));
+  p.timing_ms["map_build"] = msSince(t_map);
+  if (edit_map) edit_map(*p.map);
+  assembleOn(p, config, registry);
+  return p;
+}
+
+AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
+                                   TerrainMap map) {
+  AssembledPipeline p;
+  p.map = std::make_unique<TerrainMap>(std::move(map));
+  assembleOn(p, config, registry);
   return p;
 }
 
@@ -59,20 +72,19 @@ PlannerContext plannerContext(const PipelineConfig& config, const AssembledPipel
 
 std::map<std::string, CellRegion> applyMapChanges(AssembledPipeline& p,
                                                   std::map<std::string, double>* timing_ms) {
-  using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
-  const auto t0 = Clock::now();
+  const auto t0 = SteadyClock::now();
   auto changed = p.cost_model->update(*p.map);
   p.evaluator->onMapChanged(changed);
-  const auto t1 = Clock::now();
+  const double fusion_ms = msSince(t0);
+  const auto t1 = SteadyClock::now();
   const std::vector<CellRegion> regions = distinctRegions(changed);
   if (!regions.empty()) {
     if (p.global_planner) p.global_planner->onMapUpdate(regions);
     if (p.local_repairer) p.local_repairer->onMapUpdate(regions);
   }
   if (timing_ms) {
-    (*timing_ms)["fusion"] = ms(t1 - t0);
-    (*timing_ms)["planner_update"] = ms(Clock::now() - t1);
+    (*timing_ms)["fusion"] = fusion_ms;
+    (*timing_ms)["planner_update"] = msSince(t1);
   }
   return changed;
 }

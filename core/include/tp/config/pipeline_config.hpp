@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,18 @@ struct PipelineConfig {
   std::optional<PluginSlot> local_repairer;
   std::optional<Pose2> start;
   std::optional<Pose2> goal;
+  // The sections a host declared (ConfigSection), validated; defaults where the file has none.
+  std::map<std::string, ParamValues> host_sections;
+
+  // Throws std::out_of_range naming the section when the host did not declare it.
+  const ParamValues& hostSection(const std::string& name) const;
+};
+
+// A flat section a host adds to the config language (the simulator's `lidar:`, `judge:`, ...):
+// core validates it like its own sections, so every host reports bad input the same way.
+struct ConfigSection {
+  std::string name;
+  const ParamSchema* schema = nullptr;
 };
 
 // The schemas of the `cost_model:` and `hybrid:` sections.
@@ -52,6 +65,8 @@ const ParamSchema& hybridSchema();
 // Reads `file`, follows includes, adds the config's plugin_dirs to `registry`, and validates
 // every section and every plugin's parameters against the plugin's schema. Every problem of the
 // file is reported at once as `FILE:LINE:COLUMN: message` lines in one InputError.
-PipelineConfig loadPipelineConfig(const std::filesystem::path& file, PluginRegistry& registry);
+// `host_sections` are accepted and validated in addition to core's.
+PipelineConfig loadPipelineConfig(const std::filesystem::path& file, PluginRegistry& registry,
+                                  const std::vector<ConfigSection>& host_sections = {});
 
 }  // namespace tp

@@ -9,8 +9,39 @@
 
 namespace tp {
 
+namespace layers {
+// Height of the obstacle above the ground [m], 0 where free (the synthetic world's truth).
+inline constexpr const char* kObstacleHeight = "obstacle_height";
+}  // namespace layers
+
+// The kinds of obstacle the generator places. `disc` is the original model (a flat footprint
+// with no height); the others are SPEC §6's posts, boulders and fences, and depressions
+// (negative obstacles carved into the elevation).
+enum class ObstacleKind { disc, post, boulder, fence, depression };
+
+const char* toString(ObstacleKind kind);
+
+// An inclusive range [min, max] that a size is drawn from uniformly.
+struct SizeRange {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+// One placed obstacle, as the generator drew it (before clipping to the map).
+struct SyntheticObstacle {
+  ObstacleKind kind = ObstacleKind::disc;
+  Eigen::Vector2d center{0.0, 0.0};  // world (x, y) [m]; a fence's midpoint
+  Eigen::Vector2d end_a{0.0, 0.0};   // a fence's two ends [m]; == center for the round kinds
+  Eigen::Vector2d end_b{0.0, 0.0};
+  double radius_m = 0.0;  // round kinds: radius; fence: half its thickness
+  // Top above the ground [m] (a boulder's peak); a depression's bottom below the surrounding
+  // ground as a negative number; NaN for a disc, which has no height.
+  double height_m = 0.0;
+  std::size_t cells = 0;  // map cells this obstacle occupied that no earlier one had
+};
+
 // A procedural world (SPEC §6): octave-summed Perlin elevation, soil patches segmented from a
-// second Perlin field, round obstacles. Bit-for-bit the same map for the same parameters on
+// second Perlin field, obstacles. Bit-for-bit the same map for the same parameters on
 // every platform we build on (libnoise and std::mt19937_64 are both fully specified; no
 // std::*_distribution is used).
 struct SyntheticTerrainParams {
@@ -36,18 +67,38 @@ struct SyntheticTerrainParams {
   double soil_wavelength_m = 15.0;
   double soil_correlation = 0.0;
 
-  // Obstacles: discs (posts, boulders) of radius uniform in [min, max] at uniform positions,
-  // added until `obstacle_density` of the cells are occupied.
+  // Obstacles are added until `obstacle_density` of the cells are occupied.
   double obstacle_density = 0.03;
+  // Shares of the obstacle cells taken by {post, boulder, fence, depression}, summing to 1.
+  // Empty (the default) keeps the original model bit for bit: discs of radius uniform in
+  // [obstacle_radius_min_m, obstacle_radius_max_m] and no `obstacle_height` layer.
+  std::vector<double> obstacle_mix;
   double obstacle_radius_min_m = 0.1;
   double obstacle_radius_max_m = 0.5;
+
+  // Sizes of the kinds in obstacle_mix, each drawn uniformly from its range [m].
+  SizeRange post_radius_m{0.05, 0.15};  // thin cylinders
+  SizeRange post_height_m{1.0, 1.5};
+  SizeRange boulder_radius_m{0.2, 0.6};  // domes h * sqrt(1 - (d / r)^2)
+  SizeRange boulder_height_m{0.3, 0.8};
+  SizeRange fence_length_m{3.0, 15.0};  // straight segments, orientation uniform in [0, pi)
+  double fence_thickness_m = 0.1;
+  double fence_height_m = 1.2;
+  SizeRange depression_radius_m{0.5, 1.5};  // round pits with a flat bottom and steep walls
+  SizeRange depression_depth_m{0.3, 0.8};
 };
 
 // Throws InputError naming the first bad parameter with its allowed range.
 void validateSyntheticTerrainParams(const SyntheticTerrainParams& p);
 
-// Layers: `elevation` (float, m), `soil_label` (labels, legend = soil_labels), `occupancy`
-// (1 obstacle, 0 free). The map has no CRS (a local metric frame).
+// Layers: `elevation` (float, m; depressions carved in), `soil_label` (labels, legend =
+// soil_labels), `occupancy` (1 obstacle, 0 free; depressions are obstacles too) and, when
+// obstacle_mix is given, `obstacle_height` (float, m above the
+// ground; 0 where free and in depressions), so that the surface a sensor sees is
+// elevation + obstacle_height. The map has no CRS (a local metric frame).
 TerrainMap generateSyntheticTerrain(const SyntheticTerrainParams& p);
+// The same map, and every placed obstacle in placement order in `obstacles` (replaced).
+TerrainMap generateSyntheticTerrain(const SyntheticTerrainParams& p,
+                                    std::vector<SyntheticObstacle>& obstacles);
 
 }  // namespace tp

@@ -40,6 +40,10 @@ struct AssembledPipeline {
 using MapEdit = std::function<void(TerrainMap&)>;
 AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
                                    const MapEdit& edit_map = {});
+// The same on a map the host made (the simulator's prior, or the true world for its oracle)
+// instead of the config's map source.
+AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
+                                   TerrainMap map);
 
 // The context a planner or repairer of `slot` is configured with: its parameters and the
 // pipeline's map, primitives and evaluator (for a host that makes a second instance).
