@@ -187,6 +187,14 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
       const StateLattice& lattice = context_.primitives->lattice();
       q = lattice.pose(lattice.nearestState(q));
     }
+    // Karaman & Frazzoli's gate: a sample the nearest node cannot reach is dropped before the
+    // neighbourhood is searched. Without it, every sample behind an obstacle costs an edge
+    // check per neighbour (up to max_neighbours), which dominates in clutter.
+    std::optional<std::pair<Primitive, double>> from_nearest;
+    if (near != s.goal_node) {
+      from_nearest = connect(context_, s.tree[near].pose, q);
+      if (!from_nearest) continue;
+    }
     std::vector<std::size_t> cand = s.tree.within(q, radius(s.tree.size()));
     if (cand.empty()) cand.push_back(near);
     if (cand.size() > max_neighbours_) cand.resize(max_neighbours_);
@@ -203,7 +211,8 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
     double best_cost = to_goal ? s.best : INFINITY;
     for (const auto& [bound, c] : order) {
       if (bound >= best_cost) break;
-      auto e = connect(context_, s.tree[c].pose, q);
+      auto e = c == near && from_nearest ? std::move(from_nearest)
+                                         : connect(context_, s.tree[c].pose, q);
       if (e && s.tree[c].cost + e->second < best_cost)
         best_cost = s.tree[c].cost + e->second, parent = c, best_edge = std::move(e);
     }

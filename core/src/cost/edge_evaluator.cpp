@@ -21,6 +21,8 @@ EdgeEvaluator::EdgeEvaluator(const TerrainMap& map, const CostModel& model, cons
   }
   near_lethal_ = LethalNeighbourhood(map.geometry().nx(), map.geometry().ny(), footprint_.reach());
   body_ = BodyCollisionChecker(v.footprint_length_m, v.footprint_width_m, map.geometry());
+  body_length_ = v.footprint_length_m;
+  body_width_ = v.footprint_width_m;
   auto [x, w] = gaussLegendre(params_.quadrature_order);
   for (std::size_t i = 0; i < x.size(); ++i) {
     gl_nodes_.push_back(0.5 * (x[i] + 1.0));
@@ -90,22 +92,35 @@ bool EdgeEvaluator::footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluat
   const int b = footprint_.binOf(p.yaw);
   const float* lethal = lethal_->data().data();
   const float* occupied = occupancy_ ? occupancy_->data().data() : nullptr;
-  bool near_obstacle = false;
+  bool touches_obstacle = false;
   const auto& deltas = footprint_deltas_[b];
   for (std::size_t k = 0; k < deltas.size(); ++k) {
     const std::ptrdiff_t i = base + deltas[k];
     if (lethal[i] < 0.5f) continue;
     if (occupied && occupied[i] > 0.5f) {
-      near_obstacle = true;  // the conservative footprint touches it: ask FCL
+      // The conservative footprint touches an obstacle cell: does the body at p? Most such
+      // cells are outside the body, and a rectangle-square test says so in a few ns where an
+      // FCL octree query costs microseconds; FCL decides the cases the test finds touching.
+      if (!touches_obstacle) {
+        const CellIndex o = footprint_.bin(b)[k];
+        touches_obstacle = bodyTouches(p, {centre.ix + o.ix, centre.iy + o.iy});
+      }
       continue;
     }
     const CellIndex o = footprint_.bin(b)[k];
     return reject("lethal", "lethal terrain under the footprint",
                   {centre.ix + o.ix, centre.iy + o.iy});
   }
-  if (near_obstacle && body_.collides(p))
+  if (touches_obstacle && body_.collides(p))
     return reject("collision", "the body collides with an obstacle", centre);
   return true;
+}
+
+bool EdgeEvaluator::bodyTouches(const Pose2& p, CellIndex cell) const {
+  const GridGeometry& g = map_->geometry();
+  const Eigen::Vector2d c = g.cellCenter(cell);
+  return rectangleOverlapsSquare(p.x, p.y, p.yaw, body_length_, body_width_, c.x(), c.y(),
+                                 0.5 * g.resolution());
 }
 
 void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,

@@ -75,6 +75,7 @@ class EdgeEvaluator {
   void integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,
                           EdgeEvaluation& out) const;
   bool footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluation& out, double s) const;
+  bool bodyTouches(const Pose2& p, CellIndex cell) const;
 
   const TerrainMap* map_;
   const CostModel* model_;
@@ -88,6 +89,7 @@ class EdgeEvaluator {
   LethalNeighbourhood near_lethal_;                            // the footprint check's fast path
   std::vector<std::vector<std::ptrdiff_t>> footprint_deltas_;  // per bin: dy * nx + dx
   BodyCollisionChecker body_;
+  double body_length_ = 0.0, body_width_ = 0.0;
   std::vector<double> gl_nodes_, gl_weights_;  // on [0, 1]
 };
 
