@@ -8,3 +8,12 @@ get_property(TP_PLUGIN_TARGETS GLOBAL PROPERTY TP_PLUGIN_TARGETS)
 add_dependencies(tp_bench ${TP_PLUGIN_TARGETS})
 get_property(TP_PLUGIN_TEST_LIBRARIES GLOBAL PROPERTY TP_PLUGIN_TEST_LIBRARIES)
 target_link_libraries(tp_bench PRIVATE ${TP_PLUGIN_TEST_LIBRARIES})
+if(TARGET tp_sim_lidar)
+  target_link_libraries(tp_bench PRIVATE tp_sim_lidar)
+endif()
+if(TARGET tp_sim_world)  # bench/world_bench.cpp: the true world and the prior map
+  target_link_libraries(tp_bench PRIVATE tp_sim_world)
+endif()
+if(TARGET tp_perception)  # bench/mapping_bench.cpp: LiDAR scans into the belief map
+  target_link_libraries(tp_bench PRIVATE tp_perception)
+endif()

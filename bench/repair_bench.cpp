@@ -66,8 +66,8 @@ struct RepairScene {
     for (int iy = r.iy0; iy < r.iy1; ++iy)
       for (int ix = r.ix0; ix < r.ix1; ++ix) occ(ix, iy) = v;
     m.markDirty(tp::layers::kOccupancy, r);
-    std::vector<tp::CellRegion> changed{r};
-    for (const auto& [layer, region] : tp::applyMapChanges(pipeline)) changed.push_back(region);
+    std::vector<tp::CellRegion> changed = tp::distinctRegions(tp::applyMapChanges(pipeline));
+    changed.push_back(r);
     return changed;
   }
 };

@@ -1,5 +1,7 @@
-# The embedded default scenario: a Jackal on a generated 1024 x 1024 world at 0.1 m.
-# Needs no external file. `tplan run configs/default.yaml` runs it.
+# The embedded default scenario (SPEC §6): a Jackal drives a generated 1024 x 1024 world at
+# 0.1 m with the paper's hybrid pipeline (VD-RRT* seeds, VD-D* Lite repairs), starting from a
+# coarse prior and mapping the world with an emulated 16-channel LiDAR; an independent judge
+# decides the outcome. Needs no external file. `tplan run configs/default.yaml` runs it.
 seed: 1
 vehicle:
   include: vehicles/jackal.yaml
@@ -9,6 +11,11 @@ map:
   cells_y: 1024
   resolution_m: 0.1
   seed: -1                  # -1: the run's seed
+  amplitude_m: 1.5          # Perlin relief: mean slope ~0.12 (7 deg), the steepest spots lethal
+  persistence: 0.4
+  soil_fractions: [0.1, 0.15, 0.1, 0.275, 0.275, 0.1]   # pavement ... sand (lethal for the Jackal)
+  obstacle_density: 0.03    # SPEC §6: 2-6 %
+  obstacle_mix: [0.3, 0.3, 0.25, 0.15]   # posts, boulders, fences, depressions
 cost_model:
   c_high: 1.0               # c_total >= c_high is lethal
 cost_terms:                 # J(e) = integral of 1 + sum(weight * term) ds (SPEC §3)
@@ -32,3 +39,18 @@ primitives:                 # exact steering and the 0.5 m x 16-heading lattice 
 global_planner:             # the paper's Algorithm 1; `tplan plan configs/default.yaml` runs it
   type: vd_rrt_star
   max_iterations: 40000     # an iteration budget keeps the result bit-for-bit repeatable
+local_repairer:             # the paper's Algorithm 2 on the same lattice
+  type: vd_dstar_lite
+  horizon_m: 30             # the repair window around the vehicle
+hybrid:
+  epsilon: 0.02             # repair when the remaining path's J rises by 2% (SPEC §3 default)
+  splice_ahead_m: 1.0       # detours leave the committed path at the first lattice state 1 m ahead
+  repair_time_s: 0.05
+  reseed_time_s: 30.0       # generous: VD-RRT*'s iteration budget ends a re-seed, not the clock
+prior:                      # what the planner knows at the start
+  resolution_m: 2.0         # a 2 m survey DEM and soil map
+  obstacle_fraction: 0.5    # half the obstacles are known; the rest are discovered
+simulation:
+  rate_hz: 100              # the control loop and the planner's tick
+  progress_every_s: 10
+# world:, lidar:, mapping:, follower:, judge: take their defaults (docs/simulation.md).

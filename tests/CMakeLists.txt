@@ -29,7 +29,8 @@ endfunction()
 
 tp_add_test_binary(tp_core_tests core tp_ompl tp_ompl_bridge)
 get_property(TP_PLUGIN_TEST_LIBRARIES GLOBAL PROPERTY TP_PLUGIN_TEST_LIBRARIES)
-tp_add_test_binary(tp_plugin_tests plugins ${TP_PLUGIN_TEST_LIBRARIES} tp_ompl)
+# tp_sim: the shipped configs carry the simulator's sections (sim_settings.hpp).
+tp_add_test_binary(tp_plugin_tests plugins ${TP_PLUGIN_TEST_LIBRARIES} tp_ompl tp_sim)
 tp_add_test_binary(tp_host_tests hosts/ tp_host_common)
 # The simulator's and the perception's parts, one binary each (hosts/sim/*, hosts/perception).
 foreach(part IN ITEMS sim/world sim/lidar perception sim)

@@ -16,7 +16,8 @@ namespace tp::hosts {
 namespace {
 
 constexpr Rgb kInk{0.1, 0.1, 0.1}, kTree{1.0, 1.0, 1.0}, kPath{0.86, 0.1, 0.12},
-    kStart{0.1, 0.75, 0.25}, kGoal{1.0, 0.55, 0.0};
+    kStart{0.1, 0.75, 0.25}, kGoal{1.0, 0.55, 0.0}, kSuperseded{0.55, 0.8, 1.0},
+    kDriven{1.0, 1.0, 1.0};
 
 // World metres to pixels of the raster box, north up.
 struct WorldToPixels {
@@ -87,19 +88,33 @@ void writePlanFigure(const TerrainMap& map, const PlanFigure& f,
   cairo_rectangle(cr, l.raster_box.x, l.raster_box.y, l.raster_box.w, l.raster_box.h);
   cairo_clip(cr);
   drawTree(cr, to_px, f.tree);
+  const double dash[] = {4.0, 3.0};
+  cairo_set_dash(cr, dash, 2, 0.0);
+  setColour(cr, kSuperseded);
+  cairo_set_line_width(cr, 1.5);
+  for (const Path& p : f.superseded) {
+    polyline(cr, to_px, p);
+    cairo_stroke(cr);
+  }
+  cairo_set_dash(cr, nullptr, 0, 0.0);
   setColour(cr, kPath);
   cairo_set_line_width(cr, 2.5);
   polyline(cr, to_px, f.path);
   cairo_stroke(cr);
+  setColour(cr, kDriven);
+  cairo_set_line_width(cr, 1.2);
+  polyline(cr, to_px, f.driven);
+  cairo_stroke(cr);
   drawState(cr, to_px, f.start, kStart);
   drawState(cr, to_px, f.goal, kGoal);
   cairo_restore(cr);
-  const std::vector<LegendEntry> legend{
-      {kPath, "path"},
-      {{0.75, 0.75, 0.75}, "tree (" + std::to_string(f.tree.size()) + " edges)"},
-      {kStart, "start"},
-      {kGoal, "goal"},
-      {{1, 1, 1}, "lethal", true}};
+  std::vector<LegendEntry> legend{{kPath, "path"}};
+  if (!f.tree.empty())
+    legend.push_back({{0.75, 0.75, 0.75}, "tree (" + std::to_string(f.tree.size()) + " edges)"});
+  if (!f.superseded.empty())
+    legend.push_back({kSuperseded, "replaced (" + std::to_string(f.superseded.size()) + ")"});
+  if (!f.driven.empty()) legend.push_back({{0.85, 0.85, 0.85}, "driven"});
+  legend.insert(legend.end(), {{kStart, "start"}, {kGoal, "goal"}, {{1, 1, 1}, "lethal", true}});
   const double legend_h = drawLegend(cr, l.side.x, l.side.y, l.side.w, legend);
   const Box bar{l.side.x, l.side.y + legend_h + 12, 18, l.side.h - legend_h - 12};
   drawColourBar(cr, bar, range, layerInfo(layers::kCTotal).label(), BarOrientation::vertical);

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <Eigen/Geometry>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <Eigen/Geometry>
 
 namespace tp::perception {
 

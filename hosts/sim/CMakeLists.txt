@@ -12,3 +12,8 @@ add_library(tp_sim STATIC
   vehicle_kinematics.cpp path_follower.cpp terrain_contact.cpp rigid_wheel_sinkage.cpp judge.cpp)
 target_include_directories(tp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp_sim PUBLIC tp_core)
+if(TARGET tp_sim_world AND TARGET tp_sim_lidar AND TARGET tp_perception)
+  target_sources(tp_sim PRIVATE simulation_params.cpp sim_settings.cpp simulation.cpp
+                               run_summary.cpp run_figures.cpp)
+  target_link_libraries(tp_sim PUBLIC tp_sim_world tp_sim_lidar tp_perception tp_host_common)
+endif()

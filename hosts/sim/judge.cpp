@@ -10,12 +10,18 @@ namespace tp::sim {
 
 const char* toString(Outcome o) {
   switch (o) {
-    case Outcome::success: return "success";
-    case Outcome::collision: return "collision";
-    case Outcome::attitude: return "attitude";
-    case Outcome::immobilized: return "immobilized";
-    case Outcome::timeout: return "timeout";
-    case Outcome::planner_failed: return "planner_failed";
+    case Outcome::success:
+      return "success";
+    case Outcome::collision:
+      return "collision";
+    case Outcome::attitude:
+      return "attitude";
+    case Outcome::immobilized:
+      return "immobilized";
+    case Outcome::timeout:
+      return "timeout";
+    case Outcome::planner_failed:
+      return "planner_failed";
   }
   return "?";
 }
@@ -49,8 +55,7 @@ TerrainContact Judge::contact(const Pose2& pose) const {
 }
 
 double Judge::simTimeLimit(const Pose2& start, const Pose2& goal) const {
-  return params_.sim_time_factor * (goal.position() - start.position()).norm() /
-         vehicle_.speed_mps;
+  return params_.sim_time_factor * (goal.position() - start.position()).norm() / vehicle_.speed_mps;
 }
 
 namespace {
@@ -67,16 +72,17 @@ std::optional<Violation> Judge::collision(const Pose2& pose) const {
   const GridGeometry& g = truth_->geometry();
   const double l = vehicle_.footprint_length_m, w = vehicle_.footprint_width_m;
   const double r = 0.5 * std::hypot(l, w);
-  const CellRegion box = g.regionOf(pose.position() - Eigen::Vector2d(r, r),
-                                    pose.position() + Eigen::Vector2d(r, r));
+  const CellRegion box =
+      g.regionOf(pose.position() - Eigen::Vector2d(r, r), pose.position() + Eigen::Vector2d(r, r));
   const double half = 0.5 * g.resolution();
   for (int iy = box.iy0; iy < box.iy1; ++iy)
     for (int ix = box.ix0; ix < box.ix1; ++ix) {
       if (!((*occupancy_)(ix, iy) > 0.5)) continue;
       const Eigen::Vector2d c = g.cellCenter({ix, iy});
       if (rectangleOverlapsSquare(pose.x, pose.y, pose.yaw, l, w, c.x(), c.y(), half))
-        return Violation{Outcome::collision, c, "footprint overlaps the obstacle cell at (" +
-                                                    fixed(c.x()) + ", " + fixed(c.y()) + ")"};
+        return Violation{
+            Outcome::collision, c,
+            "footprint overlaps the obstacle cell at (" + fixed(c.x()) + ", " + fixed(c.y()) + ")"};
     }
   // Off the map counts as a collision with its edge: the world ends there.
   const Eigen::Vector2d lo = g.origin(), hi = g.origin() + g.size();
@@ -104,9 +110,9 @@ std::optional<Violation> Judge::sinkage(const TerrainContact& c) const {
   for (const Eigen::Vector2d& wheel : c.wheels) {
     const auto cell = g.cellAt(wheel);
     if (!cell) continue;  // off the map: the collision check reports it
-    const double z = rigidWheelSinkage(vehicle_.wheelLoadN(), vehicle_.wheel_radius_m,
-                                       vehicle_.tyre_width_m, (*k_c_)[*cell], (*k_phi_)[*cell],
-                                       (*n_)[*cell]);
+    const double z =
+        rigidWheelSinkage(vehicle_.wheelLoadN(), vehicle_.wheel_radius_m, vehicle_.tyre_width_m,
+                          (*k_c_)[*cell], (*k_phi_)[*cell], (*n_)[*cell]);
     const double ratio = z / vehicle_.wheel_radius_m;
     if (!(ratio < vehicle_.sinkage_limit))
       return Violation{Outcome::immobilized, wheel,

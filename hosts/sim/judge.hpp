@@ -17,7 +17,7 @@ const char* toString(Outcome o);
 
 // The `judge:` section (SPEC §6 limits; the vehicle's pitch/roll/sinkage limits are its own).
 struct JudgeParams {
-  double sim_time_factor = 3.0;      // timeout: sim time > factor * straight-line / speed
+  double sim_time_factor = 3.0;         // timeout: sim time > factor * straight-line / speed
   double planning_time_limit_s = 30.0;  // timeout: total planning wall time
 
   static const ParamSchema& schema();

@@ -11,12 +11,12 @@ namespace tp::sim {
 
 // The `follower:` section: one path follower executes every planner's path (SPEC §5).
 struct FollowerParams {
-  double lookahead_m = 0.5;         // settling distance of the lateral error
-  double speed_mps = 0.0;           // 0: the vehicle's nominal speed
-  double goal_tolerance_m = 0.25;   // arrived when this close to the path's end
-  double acceleration_mps2 = 1.0;   // the drive's limit; also how early it slows for an end
-  double steering_rate_radps = 1.0; // Ackermann steering-angle rate limit
-  double search_window_m = 2.0;     // how far along the path the nearest point is looked for
+  double lookahead_m = 0.5;          // settling distance of the lateral error
+  double speed_mps = 0.0;            // 0: the vehicle's nominal speed
+  double goal_tolerance_m = 0.25;    // arrived when this close to the path's end
+  double acceleration_mps2 = 1.0;    // the drive's limit; also how early it slows for an end
+  double steering_rate_radps = 1.0;  // Ackermann steering-angle rate limit
+  double search_window_m = 2.0;      // how far along the path the nearest point is looked for
 
   static const ParamSchema& schema();
   static FollowerParams fromParams(const ParamValues& v);
@@ -44,8 +44,7 @@ class PathFollower {
   // A new path to follow: `hint` is a sample at or behind the vehicle (the follower only looks
   // ahead of it, so a path that crosses itself is followed in order).
   void reset(std::size_t hint) { segment_ = hint; }
-  DriveCommand command(const Path& path, const VehicleState& vehicle,
-                       FollowState* state = nullptr);
+  DriveCommand command(const Path& path, const VehicleState& vehicle, FollowState* state = nullptr);
 
  private:
   FollowState locate(const Path& path, const Pose2& pose) const;

@@ -5,8 +5,8 @@
 
 namespace tp::sim {
 
-double rigidWheelSinkage(double load_n, double radius_m, double width_m, double k_c,
-                         double k_phi, double n) {
+double rigidWheelSinkage(double load_n, double radius_m, double width_m, double k_c, double k_phi,
+                         double n) {
   const double stiffness = k_c + width_m * k_phi;
   if (!(n > 0.0 && n < 2.0) || !(stiffness > 0.0)) return std::numeric_limits<double>::infinity();
   const double rim = std::sqrt(M_PI) * std::tgamma(n + 1.0) / (2.0 * std::tgamma(n + 1.5));

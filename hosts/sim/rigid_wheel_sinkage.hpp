@@ -8,7 +8,7 @@ namespace tp::sim {
 // W = (k_c + b k_phi) sqrt(D) I(n) z^(n + 1/2), I(n) = sqrt(pi) Gamma(n+1) / (2 Gamma(n+3/2)).
 // The judge's own implementation: the planner's soil plugin is not linked into the judge.
 // Returns +inf outside the model's domain (n <= 0 or n >= 2, or no stiffness).
-double rigidWheelSinkage(double load_n, double radius_m, double width_m, double k_c,
-                         double k_phi, double n);
+double rigidWheelSinkage(double load_n, double radius_m, double width_m, double k_c, double k_phi,
+                         double n);
 
 }  // namespace tp::sim

@@ -14,9 +14,9 @@ struct DriveCommand {
 
 struct VehicleState {
   Pose2 pose;
-  double speed_mps = 0.0;     // signed
-  double curvature = 0.0;     // the curvature actually driven
-  double odometer_m = 0.0;    // distance travelled
+  double speed_mps = 0.0;   // signed
+  double curvature = 0.0;   // the curvature actually driven
+  double odometer_m = 0.0;  // distance travelled
 };
 
 // The plant the simulator drives (SPEC §6): a Jackal's differential drive or an R-Gator's

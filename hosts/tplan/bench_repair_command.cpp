@@ -171,7 +171,7 @@ Action addBenchRepairCommand(CLI::App& app) {
   return [o] {
     PluginRegistry registry;
     registry.addDefaultDirectories();
-    const PipelineConfig config = loadPipelineConfig(o->config, registry);
+    const PipelineConfig config = loadConfig(o->config, registry);
     if (!config.global_planner || !config.local_repairer || !config.start || !config.goal)
       throw InputError(o->config +
                        ": bench-repair needs global_planner:, local_repairer:, start: and goal:");

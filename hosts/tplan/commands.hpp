@@ -2,11 +2,18 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+
+#include "tp/config/pipeline_config.hpp"
 
 namespace tp::cli {
 
 // Exit codes of every subcommand (README): the job succeeded, ran and failed, or got bad input.
 enum ExitCode { kOk = 0, kJobFailed = 1, kBadInput = 2 };
+
+// Every subcommand reads configs through this: core's sections plus the simulator's (world:,
+// lidar:, ...), so that one config file serves `run`, `plan`, `costmap` and the rest.
+PipelineConfig loadConfig(const std::string& file, PluginRegistry& registry);
 
 // Each subcommand registers its options and returns the action to run once parsing succeeded.
 using Action = std::function<int()>;

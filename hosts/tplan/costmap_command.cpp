@@ -194,7 +194,7 @@ Action addCostmapCommand(CLI::App& app) {
     const auto t0 = Clock::now();
     PluginRegistry registry;
     registry.addDefaultDirectories();
-    PipelineConfig config = loadPipelineConfig(o->config, registry);
+    PipelineConfig config = loadConfig(o->config, registry);
     if (o->seed) config.seed = *o->seed;
     hosts::OutputDirectory out(o->out);  // before the work: an unwritable --out fails fast
     json timing = json::object();

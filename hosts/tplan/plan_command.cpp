@@ -20,22 +20,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-struct Query {
-  Pose2 start, goal;
-};
-
-Query resolveQuery(const PipelineConfig& config, const std::string& start,
-                   const std::string& goal) {
-  auto pick = [&](const std::string& option_text, const std::optional<Pose2>& from_config,
-                  const char* option, const char* key) {
-    if (!option_text.empty()) return parsePoseOption(option_text, option);
-    if (from_config) return *from_config;
-    throw InputError(config.file.string() + ": no " + key + ": give " + option + " X,Y,YAW or a `" +
-                     key + ": [x, y, yaw]` entry in the config");
-  };
-  return {pick(start, config.start, "--start", "start"), pick(goal, config.goal, "--goal", "goal")};
-}
-
 json poseJson(const Pose2& p) { return json::array({p.x, p.y, p.yaw}); }
 
 struct Timed {
@@ -144,7 +128,7 @@ Action addPlanCommand(CLI::App& app) {
   return [o] {
     PluginRegistry registry;
     registry.addDefaultDirectories();
-    PipelineConfig config = loadPipelineConfig(o->config, registry);
+    PipelineConfig config = loadConfig(o->config, registry);
     if (o->seed) config.seed = *o->seed;
     if (!config.global_planner)
       throw InputError(o->config +

@@ -20,4 +20,16 @@ Pose2 parsePoseOption(const std::string& text, const char* option) {
   return {v[0], v[1], v[2]};
 }
 
+Query resolveQuery(const PipelineConfig& config, const std::string& start,
+                   const std::string& goal) {
+  auto pick = [&](const std::string& option_text, const std::optional<Pose2>& from_config,
+                  const char* option, const char* key) {
+    if (!option_text.empty()) return parsePoseOption(option_text, option);
+    if (from_config) return *from_config;
+    throw InputError(config.file.string() + ": no " + key + ": give " + option + " X,Y,YAW or a `" +
+                     key + ": [x, y, yaw]` entry in the config");
+  };
+  return {pick(start, config.start, "--start", "start"), pick(goal, config.goal, "--goal", "goal")};
+}
+
 }  // namespace tp::cli

@@ -30,7 +30,7 @@ Action addPrimitivesCommand(CLI::App& app) {
   return [o] {
     PluginRegistry registry;
     registry.addDefaultDirectories();
-    const PipelineConfig config = loadPipelineConfig(o->config, registry);
+    const PipelineConfig config = loadConfig(o->config, registry);
     const auto set = makeConfiguredPrimitiveSet(config, registry);
     const StateLattice& lattice = set->lattice();
     writeLatticeFile(lattice, config.primitives->type, o->out, o->format);

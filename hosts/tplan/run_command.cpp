@@ -1,74 +1,82 @@
-#include <cmath>
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "build_info.hpp"
 #include "commands.hpp"
-#include "layer_stats.hpp"
 #include "output_directory.hpp"
-#include "tp/config/pipeline_config.hpp"
-#include "tp/io/geotiff_io.hpp"
-#include "tp/pipeline/pipeline_assembly.hpp"
+#include "pose_option.hpp"
+#include "run_figures.hpp"
+#include "run_summary.hpp"
+#include "simulation.hpp"
 
 namespace tp::cli {
 
 namespace {
 
-using nlohmann::json;
-
-json summarize(const PipelineConfig& config, const AssembledPipeline& p) {
-  const GridGeometry& g = p.map->geometry();
-  json layers = json::object();
-  for (const auto& name : p.map->layerNames())
-    if (p.map->hasFloatLayer(name)) layers[name] = hosts::layerStats(p.map->floatLayer(name));
-  json terms = json::array();
-  for (const auto& t : p.cost_model->terms())
-    terms.push_back({{"name", t.name}, {"weight", t.weight}});
-  return {{"outcome", "success"},
-          {"config", config.file.string()},
-          {"seed", config.seed},
-          {"vehicle", config.vehicle.name},
-          {"map", hosts::mapSummary(config.map.type, g)},
-          {"layers", layers},
-          {"cost_terms", terms},
-          {"timing_ms", p.timing_ms}};
+void checkRunnable(const PipelineConfig& c) {
+  if (!c.global_planner || !c.local_repairer || !c.primitives)
+    throw InputError(c.file.string() +
+                     ": tplan run drives the hybrid pipeline and needs primitives:, "
+                     "global_planner: and local_repairer: sections (see configs/default.yaml); "
+                     "`tplan costmap` shows a map on its own");
 }
 
-void writeOutputs(const std::string& dir, const AssembledPipeline& p, const json& summary) {
-  hosts::OutputDirectory out(dir);
-  for (const auto& name : p.map->layerNames())
-    if (p.map->hasFloatLayer(name)) writeGeoTiff(*p.map, name, out.path(name + ".tif"));
-  std::ofstream(out.path("summary.json")) << summary.dump(2) << "\n";
-  out.commit();
+// A line per progress report: on a terminal it rewrites itself, in a log it is one line each.
+sim::ProgressFn progressPrinter(double straight_m) {
+  const bool tty = isatty(STDERR_FILENO);
+  return [tty, straight_m](double t, double to_goal, int repairs) {
+    std::fprintf(stderr, "%st = %6.1f s  %5.1f m to go (%3.0f%%)  %d repairs%s", tty ? "\r" : "", t,
+                 to_goal, 100.0 * (1.0 - to_goal / std::max(straight_m, 1e-9)), repairs,
+                 tty ? "" : "\n");
+  };
 }
 
 }  // namespace
 
 Action addRunCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "Run the pipeline a config describes");
+  auto* cmd = app.add_subcommand(
+      "run", "Drive the config's vehicle through its simulated world with the hybrid pipeline");
   struct Options {
-    std::string config;
-    std::string out;
+    std::string config, out, start, goal;
     std::optional<std::uint64_t> seed;
+    bool quiet = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("CONFIG", o->config, "Pipeline config (YAML)")->required();
-  cmd->add_option("--out", o->out, "Write summary.json and the map layers (GeoTIFF) here");
-  cmd->add_option("--seed", o->seed, "Override the config's seed");
+  cmd->add_option("--out", o->out,
+                  "Write summary.json, trajectory.csv and the figures (PNG) into this directory");
+  cmd->add_option("--seed", o->seed, "Override the config's seed (world, prior, sensors)");
+  cmd->add_option("--start", o->start, "Start state X,Y,YAW (m, m, rad); default: the config's");
+  cmd->add_option("--goal", o->goal, "Goal state X,Y,YAW (m, m, rad); default: the config's");
+  cmd->add_flag("--quiet", o->quiet, "No progress lines");
   return [o] {
     PluginRegistry registry;
     registry.addDefaultDirectories();
-    PipelineConfig config = loadPipelineConfig(o->config, registry);
+    PipelineConfig config = loadConfig(o->config, registry);
     if (o->seed) config.seed = *o->seed;
-    AssembledPipeline p = assemblePipeline(config, registry);
-    for (const auto& t : p.cost_model->terms())
-      for (const auto& w : t.term->warnings())
-        std::cerr << "warning: " << t.name << ": " << w << "\n";
-    const json summary = summarize(config, p);
-    if (!o->out.empty()) writeOutputs(o->out, p, summary);
+    checkRunnable(config);
+    const Query q = resolveQuery(config, o->start, o->goal);
+    const sim::Simulation sim(config, registry);
+    const double straight = (q.goal.position() - q.start.position()).norm();
+    const bool progress = !o->quiet && sim.settings().simulation.progress_every_s > 0;
+    const sim::RunResult r =
+        sim.run(q.start, q.goal, config.seed, progress ? progressPrinter(straight) : nullptr);
+    if (progress && isatty(STDERR_FILENO)) std::fputc('\n', stderr);
+    const nlohmann::json summary = sim::runSummary(r, build::kGitCommit);
+    if (!o->out.empty()) {
+      hosts::OutputDirectory out(o->out);
+      std::ofstream(out.path("summary.json")) << summary.dump(2) << "\n";
+      sim::writeTrajectoryCsv(r, out.path("trajectory.csv"));
+      sim::writeRunFigures(sim, r, out.staging());
+      out.commit();
+    }
     std::cout << summary.dump(2) << "\n";
-    return int(kOk);
+    return int(r.outcome == sim::Outcome::success ? kOk : kJobFailed);
   };
 }
 

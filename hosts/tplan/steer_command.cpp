@@ -96,7 +96,7 @@ Action addSteerCommand(CLI::App& app) {
     const Pose2 from = parsePoseOption(o->from, "--from"), to = parsePoseOption(o->to, "--to");
     PluginRegistry registry;
     registry.addDefaultDirectories();
-    const PipelineConfig config = loadPipelineConfig(o->config, registry);
+    const PipelineConfig config = loadConfig(o->config, registry);
     const auto set = makeConfiguredPrimitiveSet(config, registry);
     const auto primitive = set->steer(from, to);
     if (!primitive) {

@@ -19,7 +19,7 @@ Action addValidateCommand(CLI::App& app) {
       PluginRegistry registry;
       registry.addDefaultDirectories();
       try {
-        loadPipelineConfig(file, registry);
+        loadConfig(file, registry);
         std::cout << file << ": ok\n";
       } catch (const InputError& e) {
         std::cerr << e.what() << "\n";

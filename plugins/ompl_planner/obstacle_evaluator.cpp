@@ -26,10 +26,10 @@ void ObstacleEvaluator::copyObstacles(const TerrainMap& source, const CellRegion
 }
 
 void ObstacleEvaluator::update(const TerrainMap& source, const std::vector<CellRegion>& changed) {
-  CellRegion all;
+  RegionSet all;
   for (const CellRegion& r : changed) {
     copyObstacles(source, r);
-    all = all.united(map_.geometry().clip(r));
+    all.add(map_.geometry().clip(r));
   }
   if (!all.empty()) evaluator_->onMapChanged({{kLethalLayer, all}});
 }

@@ -70,19 +70,48 @@ TEST(TplanCli, ValidateReportsThreeMistakesWithLineAndColumnAndExits2) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;
 }
 
-TEST(TplanCli, RunWritesACompleteOutputDirectory) {
+TEST(TplanCli, RunDrivesTheScenarioAndWritesACompleteOutputDirectory) {
+  // The default scenario on a 24 m x 12 m world: the same sections, a short drive.
   test::TempDir dir;
+  const auto config = dir.write(
+      "small.yaml", "include: " + test::sourceDir() +
+                        "/configs/default.yaml\n"
+                        "map: {type: synthetic, cells_x: 240, cells_y: 120, resolution_m: 0.1, "
+                        "amplitude_m: 0.3, obstacle_density: 0.0}\n"
+                        "global_planner: {type: vd_rrt_star, max_iterations: 3000}\n"
+                        "start: [3.0, 6.0, 0.0]\ngoal: [20.0, 6.0, 0.0]\n");
   const auto out = dir / "run";
-  const auto r = test::runCommand(
-      tplan("run " + test::sourceDir() + "/configs/default.yaml --seed 4 --out " + out.string()));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto r =
+      test::runCommand(tplan("run " + config.string() + " --seed 4 --out " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_EQ(summary, nlohmann::json::parse(r.out));  // printed and written alike
   EXPECT_EQ(summary["outcome"], "success");
   EXPECT_EQ(summary["seed"], 4);
-  EXPECT_TRUE(fs::exists(out / "elevation.tif"));
-  EXPECT_TRUE(fs::exists(out / "c_slope.tif"));
+  for (const char* key : {"failure_where", "path_length_m", "path_cost", "planning_cpu_ms",
+                          "sim_time_s", "wall_time_s", "repairs", "repairs_per_100m", "tick_ms",
+                          "oracle_cost", "feasible", "commit"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  for (const char* key : {"p50", "p99", "max"}) EXPECT_TRUE(summary["tick_ms"].contains(key));
+  EXPECT_TRUE(summary["tick_ms"]["modules"].contains("fusion"));
+  EXPECT_GT(summary["path_length_m"].get<double>(), 16.0);
+  for (const char* file : {"trajectory.csv", "plans.png", "world_elevation.png", "world_soil.png",
+                           "prior_elevation.png", "mapped_elevation.png"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
   for (const auto& e : fs::directory_iterator(dir.path()))
     EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("staging")));
+}
+
+TEST(TplanCli, RunRefusesAConfigWithoutTheHybridsPlanners) {
+  test::TempDir dir;
+  const auto config =
+      dir.write("no_repairer.yaml",
+                "include: " + test::sourceDir() + "/configs/default.yaml\nlocal_repairer: null\n");
+  const auto r =
+      test::runCommand(tplan("run " + config.string() + " --out " + (dir / "run").string()));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("needs primitives:, global_planner: and local_repairer:"));
+  EXPECT_FALSE(fs::exists(dir / "run"));
 }
 
 TEST(TplanCli, BadInputLeavesNoOutputBehind) {

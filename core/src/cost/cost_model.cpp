@@ -157,27 +157,27 @@ void CostModel::fuse(TerrainMap& map, const CellRegion& region) const {
   }
 }
 
-std::map<std::string, CellRegion> CostModel::update(TerrainMap& map) {
-  std::map<std::string, CellRegion> changed;
+RegionChanges CostModel::update(TerrainMap& map) {
+  RegionChanges changed;
   std::set<std::string> consumed;
-  CellRegion fused = map.dirty(layers::kOccupancy);
+  RegionSet fused = map.dirty(layers::kOccupancy);
   consumed.insert(layers::kOccupancy);
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const CostTermLayers& l = layers_[i];
-    CellRegion in;
-    for (const auto& r : l.reads) in = in.united(map.dirty(r)), consumed.insert(r);
+    RegionSet in;
+    for (const auto& r : l.reads) in.add(map.dirty(r)), consumed.insert(r);
     if (in.empty()) continue;
-    const CellRegion region = map.geometry().clip(in.grown(terms_[i].term->reach()));
-    terms_[i].term->update(map, region);
+    const RegionSet regions = in.grown(terms_[i].term->reach(), map.geometry().full());
+    for (const CellRegion& region : regions.regions()) terms_[i].term->update(map, region);
     for (const auto& w : l.writes) {
-      map.markDirty(w, region);  // downstream terms see it in this same pass
-      changed[w] = changed[w].united(region);
+      map.markDirty(w, regions);  // downstream terms see it in this same pass
+      changed[w].add(regions);
       consumed.insert(w);
     }
-    fused = fused.united(region);
+    fused.add(regions);
   }
   if (!fused.empty()) {
-    fuse(map, fused);
+    for (const CellRegion& region : fused.regions()) fuse(map, region);
     changed[layers::kCTotal] = fused;
     changed[kLethalLayer] = fused;
   }
@@ -186,7 +186,7 @@ std::map<std::string, CellRegion> CostModel::update(TerrainMap& map) {
   return changed;
 }
 
-std::map<std::string, CellRegion> CostModel::updateAll(TerrainMap& map) {
+RegionChanges CostModel::updateAll(TerrainMap& map) {
   for (const auto& l : layers_)
     for (const auto& r : l.reads) map.markDirty(r, map.geometry().full());
   map.markDirty(layers::kOccupancy, map.geometry().full());

@@ -31,7 +31,7 @@ EdgeEvaluator::EdgeEvaluator(const TerrainMap& map, const CostModel& model, cons
   onMapChanged({{kLethalLayer, map.geometry().full()}});
 }
 
-void EdgeEvaluator::onMapChanged(const std::map<std::string, CellRegion>& changed) {
+void EdgeEvaluator::onMapChanged(const RegionChanges& changed) {
   // Layers may have been created since the last call; the pointers stay valid until removal.
   raster_.clear();
   pose_terms_.clear();
@@ -46,8 +46,10 @@ void EdgeEvaluator::onMapChanged(const std::map<std::string, CellRegion>& change
       map_->hasFloatLayer(layers::kOccupancy) ? &map_->floatLayer(layers::kOccupancy) : nullptr;
   auto it = changed.find(kLethalLayer);
   if (it == changed.end()) return;
-  if (lethal_) near_lethal_.update(*lethal_, it->second);
-  if (occupancy_) body_.updateObstacles(*occupancy_, it->second);
+  for (const CellRegion& r : it->second.regions()) {
+    if (lethal_) near_lethal_.update(*lethal_, r);
+    if (occupancy_) body_.updateObstacles(*occupancy_, r);
+  }
 }
 
 double EdgeEvaluator::rasterIntegrand(CellIndex c) const {

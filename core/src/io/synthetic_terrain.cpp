@@ -164,15 +164,15 @@ void placeDiscs(const SyntheticTerrainParams& p, const GridGeometry& g, FloatLay
         p.obstacle_radius_min_m + u * (p.obstacle_radius_max_m - p.obstacle_radius_min_m);
     const std::size_t added = stampDisc(occ, g, c, r);
     occupied += added;
-    obstacles.push_back({ObstacleKind::disc, c, c, c, r,
-                         std::numeric_limits<double>::quiet_NaN(), added});
+    obstacles.push_back(
+        {ObstacleKind::disc, c, c, c, r, std::numeric_limits<double>::quiet_NaN(), added});
   }
 }
 
 // ---- the obstacle mix ----
 
 // Depressions are flat-bottomed with walls over this outer fraction of the radius: steep
-// (a 0.5 m pit of 0.3 m depth has a wall slope of about 2) but not a cliff a DEM cannot hold.
+// (a 0.5 m pit of 0.3 m depth has walls of mean slope 2) but not a cliff a DEM cannot hold.
 constexpr double kDepressionWallFraction = 0.3;
 
 double drawIn(const SizeRange& r, std::mt19937_64& rng) {

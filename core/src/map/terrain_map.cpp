@@ -80,12 +80,17 @@ double TerrainMap::sampleBilinear(const FloatLayer& layer, const GridGeometry& g
 }
 
 void TerrainMap::markDirty(const std::string& layer, const CellRegion& region) {
-  dirty_[layer] = dirty_[layer].united(geometry_.clip(region));
+  const CellRegion r = geometry_.clip(region);
+  if (!r.empty()) dirty_[layer].add(r);
 }
 
-CellRegion TerrainMap::dirty(const std::string& layer) const {
+void TerrainMap::markDirty(const std::string& layer, const RegionSet& regions) {
+  for (const CellRegion& r : regions.regions()) markDirty(layer, r);
+}
+
+RegionSet TerrainMap::dirty(const std::string& layer) const {
   auto it = dirty_.find(layer);
-  return it == dirty_.end() ? CellRegion{} : it->second;
+  return it == dirty_.end() ? RegionSet{} : it->second;
 }
 
 void TerrainMap::clearDirty(const std::string& layer) { dirty_.erase(layer); }

@@ -70,8 +70,7 @@ PlannerContext plannerContext(const PipelineConfig& config, const AssembledPipel
   return c;
 }
 
-std::map<std::string, CellRegion> applyMapChanges(AssembledPipeline& p,
-                                                  std::map<std::string, double>* timing_ms) {
+RegionChanges applyMapChanges(AssembledPipeline& p, std::map<std::string, double>* timing_ms) {
   const auto t0 = SteadyClock::now();
   auto changed = p.cost_model->update(*p.map);
   p.evaluator->onMapChanged(changed);
@@ -89,12 +88,10 @@ std::map<std::string, CellRegion> applyMapChanges(AssembledPipeline& p,
   return changed;
 }
 
-std::vector<CellRegion> distinctRegions(const std::map<std::string, CellRegion>& changed) {
-  std::vector<CellRegion> out;
-  for (const auto& [layer, region] : changed)
-    if (!region.empty() && std::find(out.begin(), out.end(), region) == out.end())
-      out.push_back(region);
-  return out;
+std::vector<CellRegion> distinctRegions(const RegionChanges& changed) {
+  RegionSet all;
+  for (const auto& [layer, regions] : changed) all.add(regions);
+  return all.regions();
 }
 
 }  // namespace tp

@@ -101,7 +101,7 @@ TEST_F(CostModelTest, AnUpdateAtTheBorderIsClipped) {
   TerrainMap m = map();
   CostModel model({term("a", {"elevation"}, {"a"}, 3)}, m);
   m.markDirty("elevation", CellRegion::cell({0, 19}));
-  EXPECT_EQ(model.update(m).at("a"), (CellRegion{0, 16, 4, 20}));
+  EXPECT_EQ(model.update(m).at("a").bounds(), (CellRegion{0, 16, 4, 20}));
 }
 
 TEST_F(CostModelTest, FusesWeightedCostsObstaclesAndTheHighCostLimit) {

@@ -76,7 +76,11 @@ TEST(TerrainMap, DirtyRegionsAccumulateClippedAndClear) {
   TerrainMap map(GridGeometry({0, 0}, 1.0, 10, 10));
   map.markDirty("elevation", {2, 2, 4, 4});
   map.markDirty("elevation", {8, 7, 12, 9});
-  EXPECT_EQ(map.dirty("elevation"), (CellRegion{2, 2, 10, 9}));
+  // Two rectangles apart stay apart (RegionSet), each clipped to the map.
+  ASSERT_EQ(map.dirty("elevation").regions().size(), 2u);
+  EXPECT_EQ(map.dirty("elevation").regions()[0], (CellRegion{2, 2, 4, 4}));
+  EXPECT_EQ(map.dirty("elevation").regions()[1], (CellRegion{8, 7, 10, 9}));
+  EXPECT_EQ(map.dirty("elevation").bounds(), (CellRegion{2, 2, 10, 9}));
   EXPECT_TRUE(map.dirty("c_slope").empty());
   map.clearDirty("elevation");
   EXPECT_TRUE(map.dirty("elevation").empty());

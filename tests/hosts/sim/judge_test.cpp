@@ -98,8 +98,8 @@ TEST(Judge, CatchesImmobilisationInSoftSand) {
   // Loose sand below its nominal stiffness (the -20% corner of SPEC's box, n +20%) sinks the
   // Jackal's 4 kg wheels past z/R = 0.8; pavement does not.
   const TerrainMap sand = truthPlane(100, 100, 0.1, 0, 0, 0.8 * 2.0e3, 0.8 * 5.0e5, 1.2 * 1.2);
-  const double z = rigidWheelSinkage(v.wheelLoadN(), v.wheel_radius_m, v.tyre_width_m,
-                                     0.8 * 2.0e3, 0.8 * 5.0e5, 1.44);
+  const double z = rigidWheelSinkage(v.wheelLoadN(), v.wheel_radius_m, v.tyre_width_m, 0.8 * 2.0e3,
+                                     0.8 * 5.0e5, 1.44);
   ASSERT_GE(z / v.wheel_radius_m, v.sinkage_limit);
   const auto stuck = Judge(sand, v, {}).check({5.0, 5.0, 0.0});
   ASSERT_TRUE(stuck.has_value());

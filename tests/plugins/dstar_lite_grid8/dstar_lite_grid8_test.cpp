@@ -169,8 +169,7 @@ TEST(DStarLiteGrid8, PluginRepairsAroundANewObstacleLikeTheOracle) {
   for (int iy = post.iy0; iy < post.iy1; ++iy)
     for (int ix = post.ix0; ix < post.ix1; ++ix) occ(ix, iy) = 1.0f;
   p.map->markDirty(layers::kOccupancy, post);
-  std::vector<CellRegion> changed;
-  for (const auto& [layer, r] : applyMapChanges(p)) changed.push_back(r);
+  const std::vector<CellRegion> changed = distinctRegions(applyMapChanges(p));
   p.local_repairer->onMapUpdate(changed);
   const RepairResult r = p.local_repairer->repair({vehicle, {}});
   ASSERT_TRUE(r.status.ok()) << r.status.message;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "sim_settings.hpp"
 #include "obstacle_evaluator.hpp"
 #include "test_pipeline.hpp"
 #include "tp/config/pipeline_config.hpp"
@@ -444,8 +445,9 @@ TEST(OmplPlannerConfigs, BaselinesLoadWithTheirLabelsAndPlan) {
     SCOPED_TRACE(c.file);
     PluginRegistry registry;
     registry.addDirectory(test::pluginDir());
-    const PipelineConfig config =
-        loadPipelineConfig(test::sourceDir() + "/configs/planners/" + c.file, registry);
+    // The shipped configs are tplan's: they carry the simulator's sections too.
+    const PipelineConfig config = loadPipelineConfig(
+        test::sourceDir() + "/configs/planners/" + c.file, registry, sim::simSections());
     ASSERT_TRUE(config.global_planner.has_value());
     EXPECT_EQ(config.global_planner->name, c.label);
     EXPECT_EQ(config.global_planner->params.string("validity"), "obstacles_only");

@@ -50,8 +50,7 @@ std::vector<CellRegion> addObstacle(AssembledPipeline& p, double x0, double y0, 
   for (int iy = r.iy0; iy < r.iy1; ++iy)
     for (int ix = r.ix0; ix < r.ix1; ++ix) occ(ix, iy) = value;
   p.map->markDirty(layers::kOccupancy, r);
-  std::vector<CellRegion> changed;
-  for (const auto& [layer, region] : applyMapChanges(p)) changed.push_back(region);
+  std::vector<CellRegion> changed = distinctRegions(applyMapChanges(p));
   changed.push_back(r);
   return changed;
 }

@@ -47,12 +47,12 @@ class CostModel {
 
   // Recomputes every term whose inputs are dirty, over the dirty region grown by its reach,
   // then fuses c_total = sum(fuse_weight * cost layer) (+inf on obstacles) and the lethal mask
-  // (any term's lethal test, an obstacle, or c_total >= c_high) over what changed. Returns, per
-  // written layer, the region that was recomputed. Dirty records of the layers involved are
-  // consumed.
-  std::map<std::string, CellRegion> update(TerrainMap& map);
+  // (any term's lethal test, an obstacle, or c_total >= c_high) over what changed, rectangle by
+  // rectangle. Returns, per written layer, the regions that were recomputed. Dirty records of
+  // the layers involved are consumed.
+  RegionChanges update(TerrainMap& map);
   // Recomputes everything (a new map).
-  std::map<std::string, CellRegion> updateAll(TerrainMap& map);
+  RegionChanges updateAll(TerrainMap& map);
 
  private:
   void fuse(TerrainMap& map, const CellRegion& region) const;

@@ -50,7 +50,7 @@ class EdgeEvaluator {
   // Admissibility of one pose (reason filled when it is not).
   EdgeEvaluation checkPose(const Pose2& pose) const;
   // Call after CostModel::update with what it returned (obstacles feed the FCL octree).
-  void onMapChanged(const std::map<std::string, CellRegion>& changed);
+  void onMapChanged(const RegionChanges& changed);
 
   const TerrainMap& map() const { return *map_; }
   // What J(e) is made of, for precomputed forms of it (LatticeEdgeCosts).

@@ -76,7 +76,9 @@ struct SyntheticTerrainParams {
   double obstacle_radius_min_m = 0.1;
   double obstacle_radius_max_m = 0.5;
 
-  // Sizes of the kinds in obstacle_mix, each drawn uniformly from its range [m].
+  // Sizes of the kinds in obstacle_mix, each drawn uniformly from its range [m]. Each kind
+  // fills its share with cells no earlier obstacle took (pits first, then fences, boulders,
+  // posts), from a random stream of its own.
   SizeRange post_radius_m{0.05, 0.15};  // thin cylinders
   SizeRange post_height_m{1.0, 1.5};
   SizeRange boulder_radius_m{0.2, 0.6};  // domes h * sqrt(1 - (d / r)^2)
@@ -93,9 +95,9 @@ void validateSyntheticTerrainParams(const SyntheticTerrainParams& p);
 
 // Layers: `elevation` (float, m; depressions carved in), `soil_label` (labels, legend =
 // soil_labels), `occupancy` (1 obstacle, 0 free; depressions are obstacles too) and, when
-// obstacle_mix is given, `obstacle_height` (float, m above the
-// ground; 0 where free and in depressions), so that the surface a sensor sees is
-// elevation + obstacle_height. The map has no CRS (a local metric frame).
+// obstacle_mix is given, `obstacle_height` (float, m above the ground; 0 where free and in
+// depressions), so that the surface a sensor sees is elevation + obstacle_height. Where
+// obstacles overlap, the highest top and the deepest pit win. The map has no CRS.
 TerrainMap generateSyntheticTerrain(const SyntheticTerrainParams& p);
 // The same map, and every placed obstacle in placement order in `obstacles` (replaced).
 TerrainMap generateSyntheticTerrain(const SyntheticTerrainParams& p,

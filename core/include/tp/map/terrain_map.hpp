@@ -7,6 +7,7 @@
 
 #include "tp/map/grid_geometry.hpp"
 #include "tp/map/layer.hpp"
+#include "tp/map/region_set.hpp"
 
 namespace tp {
 
@@ -57,9 +58,10 @@ class TerrainMap {
   static double sampleBilinear(const FloatLayer& layer, const GridGeometry& g,
                                const Eigen::Vector2d& p);
 
-  // Dirty regions: what changed since a consumer last cleared it.
+  // Dirty regions: what changed since a consumer last cleared it, as a few rectangles.
   void markDirty(const std::string& layer, const CellRegion& region);
-  CellRegion dirty(const std::string& layer) const;
+  void markDirty(const std::string& layer, const RegionSet& regions);
+  RegionSet dirty(const std::string& layer) const;
   void clearDirty(const std::string& layer);
 
  private:
@@ -69,7 +71,7 @@ class TerrainMap {
   std::string crs_wkt_;
   std::map<std::string, FloatLayer> floats_;
   std::map<std::string, LabelLayer> labels_;
-  std::map<std::string, CellRegion> dirty_;
+  std::map<std::string, RegionSet> dirty_;
 };
 
 }  // namespace tp

@@ -56,10 +56,10 @@ PlannerContext plannerContext(const PipelineConfig& config, const AssembledPipel
 // changed per layer.
 // `timing_ms`, if given, receives "fusion" (cost model and evaluator) and "planner_update"
 // (the plugins' onMapUpdate) in ms.
-std::map<std::string, CellRegion> applyMapChanges(
+RegionChanges applyMapChanges(
     AssembledPipeline& pipeline, std::map<std::string, double>* timing_ms = nullptr);
 
-// The distinct non-empty regions of a per-layer change set.
-std::vector<CellRegion> distinctRegions(const std::map<std::string, CellRegion>& changed);
+// The rectangles of a per-layer change set, as one disjoint cover of every layer's.
+std::vector<CellRegion> distinctRegions(const RegionChanges& changed);
 
 }  // namespace tp

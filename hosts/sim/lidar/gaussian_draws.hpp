@@ -1,0 +1,27 @@
+#pragma once
+
+#include <random>
+
+namespace tp::sim {
+
+// Uniform and standard normal variates taken from the raw 64-bit output of a mt19937_64, so that
+// a seed gives the same numbers wherever the standard library differs (std::*_distribution is
+// implementation-defined). Normals use the ziggurat method (Marsaglia and Tsang 2000, in
+// Doornik's 2005 form with 128 layers): one generator call and a multiply for 98.8% of draws,
+// which a LiDAR emulator drawing one per point needs (Box-Muller's log, sqrt and sin/cos cost
+// more than casting the ray).
+class GaussianDraws {
+ public:
+  explicit GaussianDraws(std::mt19937_64& rng) : rng_(rng) {}
+
+  // [0, 1) with 53 random bits.
+  double uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
+  double normal();
+
+ private:
+  double tail(bool negative);
+
+  std::mt19937_64& rng_;
+};
+
+}  // namespace tp::sim

@@ -1,0 +1,141 @@
+#include "simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "run_summary.hpp"
+#include "sim_settings.hpp"
+#include "test_support.hpp"
+#include "tp/io/synthetic_terrain.hpp"
+
+namespace tp::sim {
+namespace {
+
+// A 30 m x 16 m world of loam, the Jackal and the paper's hybrid. Budgets are iteration caps
+// and generous clocks, so that a run is the same on a loaded machine or under ASan.
+std::string config(const std::string& extra = "") {
+  const std::string src = test::sourceDir();
+  return "seed: 3\nvehicle: {include: " + src + "/configs/vehicles/jackal.yaml}\n" +
+         "map: {type: synthetic, cells_x: 300, cells_y: 160, resolution_m: 0.1, "
+         "amplitude_m: 0.3, obstacle_density: 0.0, soil_labels: [loam], soil_fractions: [1]}\n"
+         "cost_terms:\n"
+         "  - {type: soil_bekker, table: " +
+         src +
+         "/configs/soils/paper.yaml}\n"
+         "  - {type: slope}\n"
+         "  - {type: attitude}\n"
+         "primitives: {type: dubins, lattice_resolution_m: 0.5, heading_bins: 16}\n"
+         "global_planner: {type: vd_rrt_star, max_iterations: 3000}\n"
+         "local_repairer: {type: vd_dstar_lite, horizon_m: 15}\n"
+         "hybrid: {repair_time_s: 30, reseed_time_s: 60}\n"
+         "start: [3.0, 8.0, 0.0]\ngoal: [26.0, 8.0, 0.0]\n"
+         "simulation: {oracle: true}\n" +
+         extra;
+}
+
+struct Loaded {
+  test::TempDir dir;
+  PluginRegistry registry;
+  PipelineConfig config;
+  explicit Loaded(const std::string& text) {
+    registry.addDirectory(test::pluginDir());
+    config = loadPipelineConfig(dir.write("sim.yaml", text), registry, simSections());
+  }
+};
+
+std::string withoutMeasured(nlohmann::json j) {
+  for (const auto& f : measuredSummaryFields()) j.erase(f);
+  return j.dump();
+}
+
+std::string fileText(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Simulation, ReachesTheGoalOnOpenGround) {
+  Loaded l(config());
+  const Simulation sim(l.config, l.registry);
+  const RunResult r = sim.run(*l.config.start, *l.config.goal, 3);
+  ASSERT_EQ(r.outcome, Outcome::success) << r.reason;
+  EXPECT_GT(r.path_length_m, 23.0 - 0.5);  // at least the straight line, less the tolerance
+  EXPECT_LT(r.path_length_m, 30.0);
+  ASSERT_TRUE(r.feasible);
+  ASSERT_TRUE(r.path_cost && r.oracle_cost);
+  // The oracle is a lower bound up to the lattice's snapping of start and goal (< 0.5 m each).
+  EXPECT_GT(*r.path_cost, *r.oracle_cost - 1.0);
+  EXPECT_FALSE(r.trajectory.empty());
+  EXPECT_FALSE(r.plans.empty());
+  EXPECT_EQ(r.plans.front().action, "seeded");
+}
+
+TEST(Simulation, SameSeedSameSummaryAndTrajectory) {
+  Loaded l(config());
+  test::TempDir out;
+  std::string summaries[2], csv[2];
+  for (int i = 0; i < 2; ++i) {
+    const Simulation sim(l.config, l.registry);
+    const RunResult r = sim.run(*l.config.start, *l.config.goal, 3);
+    summaries[i] = withoutMeasured(runSummary(r, "test"));
+    writeTrajectoryCsv(r, out / ("t" + std::to_string(i) + ".csv"));
+    csv[i] = fileText(out / ("t" + std::to_string(i) + ".csv"));
+  }
+  EXPECT_EQ(summaries[0], summaries[1]);
+  EXPECT_EQ(csv[0], csv[1]);
+  EXPECT_GT(csv[0].size(), 1000u);
+}
+
+// A boulder the prior does not show stands on the straight line, 13 m from the start and beyond
+// the 8 m the LiDAR reaches there: the seed goes through it, the LiDAR finds it on the way and
+// the pipeline repairs around it.
+TEST(Simulation, AnObstacleHiddenFromThePriorIsFoundAndAvoided) {
+  Loaded l(
+      config("prior: {obstacle_fraction: 0.0}\nlidar: {max_range_m: 8}\n"
+             "mapping: {max_range_m: 8, clearing_range_m: 8}\n"));
+  TerrainMap truth = buildMap(l.config.map, l.config.seed);
+  FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
+  FloatLayer& height = truth.addFloatLayer(layers::kObstacleHeight, 0.0f);
+  const GridGeometry& g = truth.geometry();
+  const Eigen::Vector2d post(16.0, 8.0);
+  constexpr double kRadius = 0.8;  // a boulder: no path near the straight line misses it
+  for (int iy = 0; iy < g.ny(); ++iy)
+    for (int ix = 0; ix < g.nx(); ++ix)
+      if ((g.cellCenter({ix, iy}) - post).norm() <= kRadius) {
+        occ(ix, iy) = 1.0f;
+        height(ix, iy) = 1.2f;
+      }
+  const Simulation sim(l.config, l.registry, truth);
+  const RunResult r = sim.run(*l.config.start, *l.config.goal, 3);
+  ASSERT_EQ(r.outcome, Outcome::success) << r.reason;
+  ASSERT_FALSE(r.plans.empty());
+  const Path& seed = r.plans.front().path;
+  double seed_closest = INFINITY;
+  for (const auto& q : seed)
+    seed_closest = std::min(seed_closest, (q.pose.position() - post).norm());
+  EXPECT_LT(seed_closest, kRadius);  // the seed did not know
+  EXPECT_GE(r.repairs + r.reseeds, 1);
+  double closest = INFINITY;
+  for (const auto& s : r.trajectory) closest = std::min(closest, (s.pose.position() - post).norm());
+  EXPECT_GT(closest, kRadius + 0.2);  // clear by about the Jackal's half width
+}
+
+TEST(Simulation, AnUnreachableGoalIsAPlannerFailureWithItsReason) {
+  Loaded l(config());
+  TerrainMap truth = buildMap(l.config.map, l.config.seed);
+  FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
+  for (int iy = 0; iy < truth.geometry().ny(); ++iy) occ(200, iy) = 1.0f;  // a wall at x = 20 m
+  Loaded known(config("prior: {obstacle_fraction: 1.0}\n"));
+  const Simulation sim(known.config, known.registry, truth);
+  const RunResult r = sim.run(*known.config.start, *known.config.goal, 3);
+  EXPECT_EQ(r.outcome, Outcome::planner_failed);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_FALSE(r.feasible);
+}
+
+}  // namespace
+}  // namespace tp::sim
