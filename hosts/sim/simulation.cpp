@@ -39,7 +39,7 @@ constexpr std::uint64_t kSensorStream = 103;
 // The planning share of a tick: everything but the fusion of map changes into costs.
 double planningMs(const std::map<std::string, double>& timing) {
   double sum = 0;
-  for (const char* k : {"planner_update", "trigger", "repair", "reseed", "prime"})
+  for (const char* k : {"planner_update", "trigger", "repair", "reseed", "seed", "prime"})
     if (auto it = timing.find(k); it != timing.end()) sum += it->second;
   return sum;
 }

@@ -64,6 +64,8 @@ TickResult HybridPipeline::start(const Pose2& vehicle, const Pose2& goal) {
   goal_ = goal;
   stopped_ = false;
   if (reseed(vehicle, r)) r.action = HybridAction::seeded;
+  const auto prime = r.timing_ms.find("prime");
+  r.timing_ms["seed"] = msSince(t0) - (prime == r.timing_ms.end() ? 0.0 : prime->second);
   r.timing_ms["total"] = msSince(t0);
   return r;
 }

@@ -77,13 +77,19 @@ RegionChanges applyMapChanges(AssembledPipeline& p, std::map<std::string, double
   const double fusion_ms = msSince(t0);
   const auto t1 = SteadyClock::now();
   const std::vector<CellRegion> regions = distinctRegions(changed);
+  double global_ms = 0.0, repairer_ms = 0.0;
   if (!regions.empty()) {
     if (p.global_planner) p.global_planner->onMapUpdate(regions);
+    global_ms = msSince(t1);
+    const auto t2 = SteadyClock::now();
     if (p.local_repairer) p.local_repairer->onMapUpdate(regions);
+    repairer_ms = msSince(t2);
   }
   if (timing_ms) {
     (*timing_ms)["fusion"] = fusion_ms;
-    (*timing_ms)["planner_update"] = msSince(t1);
+    (*timing_ms)["planner_update"] = global_ms + repairer_ms;
+    (*timing_ms)["global_planner_update"] = global_ms;
+    (*timing_ms)["repairer_update"] = repairer_ms;
   }
   return changed;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace tp::sim {
 
@@ -50,11 +51,10 @@ struct Block {
   Block(const Axis& a, int cell, int k, double cells)
       : i(cell >> k), face(((cell >> k) + (a.step > 0)) * cells) {}
 
-  // Onward to the neighbour along the axis, if `go` (a select, not a branch: which axis the
-  // ray leaves a block through is as good as random).
-  void step(const Axis& a, double cells, bool go) {
-    i += go ? a.step : 0;
-    face += go ? a.step * cells : 0.0;
+  // Onward to the neighbour along the axis.
+  void step(const Axis& a, double cells) {
+    i += a.step;
+    face += a.step * cells;
   }
   // Into the half that holds the ray just after t: the near half when the ray crosses the
   // block's middle after t. An upper half beyond the map's edge (the ray grazing the edge, a
@@ -70,29 +70,43 @@ struct Block {
       face = a.step > 0 ? mid : parent_face;
     }
   }
-  // Up to the parent, if `go`: its face is this block's when this is the parent's far half.
-  void climb(const Axis& a, double cells, bool go) {
-    face += go && (i & 1) != (a.step > 0) ? a.step * cells : 0.0;
-    i >>= int(go);
+  // Up to the parent: its face is this block's when this is the parent's far half.
+  void climb(const Axis& a, double cells) {
+    if ((i & 1) != (a.step > 0)) face += a.step * cells;
+    i >>= 1;
   }
 };
 
-// Max-mipmap march from t0 (on the map) to t1.
-std::optional<double> march(const HeightMipmap& m, const Axis& u, const Axis& v, double z0,
-                            double dz, double t0, double t1) {
+// The level to start at from cell (i0, j0) at height z: below the blocks holding the cell that
+// reach up to z, which the march would only descend through. Those blocks only grow higher
+// going up, so counting them is the same as walking down, without a data-dependent exit.
+ColumnRayCaster::Start startAt(const HeightMipmap& m, int i0, int j0, double z) {
   const int top = m.levelCount() - 1;
+  int reaching = 0;
+  for (int k = 1; k <= top; ++k) reaching += m.level(k).at(i0 >> k, j0 >> k) >= z;
+  return {i0, j0, top - reaching};
+}
+
+ColumnRayCaster::Start startOf(const HeightMipmap& m, const Axis& u, const Axis& v, double z,
+                               double t0) {
   const int i0 = std::clamp(u.cellAt(u.start + t0 * u.rate), 0, m.level(0).nx - 1);
   const int j0 = std::clamp(v.cellAt(v.start + t0 * v.rate), 0, m.level(0).ny - 1);
+  return startAt(m, i0, j0, z);
+}
+
+// Max-mipmap march over [t0, t1] (on the map) from `start`.
+std::optional<double> march(const HeightMipmap& m, const Axis& u, const Axis& v, double z0,
+                            double dz, double t0, double t1, ColumnRayCaster::Start start) {
+  const int top = m.levelCount() - 1;
   double t = t0;
   double z_in = z0 + t0 * dz;
-  // A block around the start that reaches up to the ray can only send it down: skip those.
-  // The blocks holding one point only grow higher going up, so counting them is the same as
-  // walking down, without a data-dependent loop exit.
-  int reaching = 0;
-  for (int k = 1; k <= top; ++k) reaching += m.level(k).at(i0 >> k, j0 >> k) >= z_in;
-  int k = top - reaching;
-  Block bu(u, i0, k, m.level(k).cells), bv(v, j0, k, m.level(k).cells);
-  for (;;) {
+  int k = start.k;
+  Block bu(u, start.i, k, m.level(k).cells), bv(v, start.j, k, m.level(k).cells);
+  // Each step moves a face forward and each descent lowers k, so a march ends well within this
+  // many iterations; running out means a bug, which must not become a hang.
+  const long budget = 4L * (top + 2) * (m.level(0).nx + m.level(0).ny + 2);
+  for (long n = 0;; ++n) {
+    if (n > budget) throw std::logic_error("castRay: the mipmap march did not end");
     const HeightMipmap::Level& level = m.level(k);
     const double tu = u.timeAt(bu.face), tv = v.timeAt(bv.face);
     const double t_out = std::min(std::min(tu, tv), t1);
@@ -110,16 +124,18 @@ std::optional<double> march(const HeightMipmap& m, const Axis& u, const Axis& v,
     t = t_out;
     z_in = z_out;
     const int parent_u = bu.i >> 1, parent_v = bv.i >> 1;
-    bu.step(u, level.cells, tu <= tv);  // both at a corner
-    bv.step(v, level.cells, tv <= tu);
+    const bool step_u = tu <= tv, step_v = tv <= tu;  // both at a corner
+    if (step_u) bu.step(u, level.cells);
+    if (step_v) bv.step(v, level.cells);
     if (unsigned(bu.i) >= unsigned(level.nx) || unsigned(bv.i) >= unsigned(level.ny))
       return std::nullopt;
     // One level up on entering another parent, which may be skipped whole. (Climbing further
     // at once measured slower: coarse blocks near the ground mostly send the ray back down.)
-    const bool up = k < top && ((bu.i >> 1) != parent_u || (bv.i >> 1) != parent_v);
-    bu.climb(u, level.cells, up);
-    bv.climb(v, level.cells, up);
-    k += up;
+    if (k < top && ((bu.i >> 1) != parent_u || (bv.i >> 1) != parent_v)) {
+      bu.climb(u, level.cells);
+      bv.climb(v, level.cells);
+      ++k;
+    }
   }
 }
 
@@ -127,16 +143,35 @@ std::optional<double> march(const HeightMipmap& m, const Axis& u, const Axis& v,
 
 std::optional<double> castRay(const HeightMipmap& mipmap, const Eigen::Vector3d& origin,
                               const Eigen::Vector3d& direction, double max_range_m) {
-  const double length = direction.norm();
-  if (!(length > 0) || !origin.allFinite() || !(max_range_m >= 0)) return std::nullopt;
+  return ColumnRayCaster(mipmap, origin).cast(direction, max_range_m);
+}
+
+ColumnRayCaster::ColumnRayCaster(const HeightMipmap& mipmap, const Eigen::Vector3d& origin)
+    : mipmap_(mipmap), origin_(origin) {
   const GridGeometry& g = mipmap.geometry();
-  const double inv_res = g.inverseResolution();
-  const double per_metre = inv_res / length;
-  const Axis u((origin.x() - g.origin().x()) * inv_res, direction.x() * per_metre);
-  const Axis v((origin.y() - g.origin().y()) * inv_res, direction.y() * per_metre);
+  u0_ = (origin.x() - g.origin().x()) * g.inverseResolution();
+  v0_ = (origin.y() - g.origin().y()) * g.inverseResolution();
+  on_map_ = origin.allFinite() && u0_ >= 0 && u0_ < g.nx() && v0_ >= 0 && v0_ < g.ny();
+  if (!on_map_) return;
+  for (int s = 0; s < 4; ++s) {
+    const Axis u(u0_, s & 1 ? 1.0 : -1.0), v(v0_, s & 2 ? 1.0 : -1.0);
+    starts_[s] = startOf(mipmap, u, v, origin.z(), 0.0);
+  }
+}
+
+std::optional<double> ColumnRayCaster::cast(const Eigen::Vector3d& direction,
+                                            double max_range_m) const {
+  const double length = direction.norm();
+  if (!(length > 0) || !origin_.allFinite() || !(max_range_m >= 0)) return std::nullopt;
+  const GridGeometry& g = mipmap_.geometry();
+  const double per_metre = g.inverseResolution() / length;
+  const Axis u(u0_, direction.x() * per_metre), v(v0_, direction.y() * per_metre);
+  const double dz = direction.z() / length;
   double t0 = 0, t1 = max_range_m;
   if (!u.clip(g.nx(), t0, t1) || !v.clip(g.ny(), t0, t1)) return std::nullopt;
-  return march(mipmap, u, v, origin.z(), direction.z() / length, t0, t1);
+  const Start start = on_map_ ? starts_[(u.step > 0) + 2 * (v.step > 0)]
+                              : startOf(mipmap_, u, v, origin_.z() + t0 * dz, t0);
+  return march(mipmap_, u, v, origin_.z(), dz, t0, t1, start);
 }
 
 }  // namespace tp::sim

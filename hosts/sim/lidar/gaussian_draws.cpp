@@ -44,7 +44,7 @@ double GaussianDraws::normal() {
   for (;;) {
     const std::uint64_t bits = rng_();
     const double u = double(bits >> 11) * 0x1.0p-52 - 1.0;  // [-1, 1) from the top 53 bits
-    const int layer = int(bits & (kLayers - 1));             // from bits the uniform leaves out
+    const int layer = int(bits & (kLayers - 1));            // from bits the uniform leaves out
     if (std::abs(u) < z.ratio[layer]) return u * z.x[layer];
     if (layer == 0) return tail(u < 0);
     const double x = u * z.x[layer];

@@ -5,7 +5,6 @@
 #include <optional>
 
 #include "column_ray_cast.hpp"
-#include "gaussian_draws.hpp"
 #include "sensor_pose.hpp"
 
 namespace tp::sim {
@@ -37,8 +36,8 @@ LidarEmulator::LidarEmulator(const LidarParams& params, const GridGeometry& geom
 }
 
 double LidarEmulator::azimuthRad(int step) const {
-  return kRadPerDeg * (-0.5 * params_.horizontal_fov_deg +
-                       (step + 0.5) * params_.horizontal_resolution_deg);
+  return kRadPerDeg *
+         (-0.5 * params_.horizontal_fov_deg + (step + 0.5) * params_.horizontal_resolution_deg);
 }
 
 double LidarEmulator::elevationRad(int channel) const {
@@ -54,8 +53,8 @@ Eigen::Isometry3d LidarEmulator::sensorToWorld(const Eigen::Vector3d& vehicle_po
                                 params_.mount_xyz_m);
 }
 
-perception::LidarScan LidarEmulator::scan(const Eigen::Isometry3d& sensor_to_world,
-                                          double stamp_s, std::mt19937_64& rng) const {
+perception::LidarScan LidarEmulator::scan(const Eigen::Isometry3d& sensor_to_world, double stamp_s,
+                                          std::mt19937_64& rng) const {
   perception::LidarScan out;
   out.stamp_s = stamp_s;
   out.sensor_to_world = sensor_to_world;
@@ -63,24 +62,30 @@ perception::LidarScan LidarEmulator::scan(const Eigen::Isometry3d& sensor_to_wor
   out.cloud.header.frame_id = "lidar";
   out.cloud.reserve(directions_.size());
 
-  const LidarParams& p = params_;
   const Eigen::Matrix3d rotation = sensor_to_world.linear();
-  const Eigen::Vector3d origin = sensor_to_world.translation();
   const Eigen::Vector3d world_up_in_sensor = rotation.transpose() * Eigen::Vector3d::UnitZ();
+  const ColumnRayCaster caster(mipmap_, sensor_to_world.translation());
   GaussianDraws draws(rng);
   for (const Eigen::Vector3d& d : directions_) {
-    const std::optional<double> hit = castRay(mipmap_, origin, rotation * d, p.max_range_m);
-    if (!hit || *hit < p.min_range_m) continue;
-    if (p.dropout_probability > 0 && draws.uniform() < p.dropout_probability) continue;
-    double range = *hit;
-    if (p.range_noise_sd_m > 0) range += p.range_noise_sd_m * draws.normal();
-    if (range < p.min_range_m || range > p.max_range_m) continue;
-    Eigen::Vector3d point = range * d;
-    if (p.height_noise_sd_m > 0) point += p.height_noise_sd_m * draws.normal() * world_up_in_sensor;
-    out.cloud.push_back(pcl::PointXYZ(float(point.x()), float(point.y()), float(point.z())));
+    const std::optional<double> hit = caster.cast(rotation * d, params_.max_range_m);
+    if (!hit || *hit < params_.min_range_m) continue;
+    if (const auto point = measure(*hit, d, world_up_in_sensor, draws))
+      out.cloud.push_back(pcl::PointXYZ(float(point->x()), float(point->y()), float(point->z())));
   }
   out.cloud.is_dense = true;
   return out;
+}
+
+std::optional<Eigen::Vector3d> LidarEmulator::measure(double range, const Eigen::Vector3d& ray,
+                                                      const Eigen::Vector3d& world_up,
+                                                      GaussianDraws& draws) const {
+  const LidarParams& p = params_;
+  if (p.dropout_probability > 0 && draws.uniform() < p.dropout_probability) return std::nullopt;
+  if (p.range_noise_sd_m > 0) range += p.range_noise_sd_m * draws.normal();
+  if (range < p.min_range_m || range > p.max_range_m) return std::nullopt;
+  Eigen::Vector3d point = range * ray;
+  if (p.height_noise_sd_m > 0) point += p.height_noise_sd_m * draws.normal() * world_up;
+  return point;
 }
 
 }  // namespace tp::sim

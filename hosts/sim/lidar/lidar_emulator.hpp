@@ -1,9 +1,11 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include "gaussian_draws.hpp"
 #include "height_mipmap.hpp"
 #include "lidar_params.hpp"
 #include "lidar_scan.hpp"
@@ -27,8 +29,7 @@ namespace tp::sim {
 class LidarEmulator {
  public:
   // Throws InputError on bad parameters or a surface whose size differs from the geometry's.
-  LidarEmulator(const LidarParams& params, const GridGeometry& geometry,
-                const FloatLayer& surface);
+  LidarEmulator(const LidarParams& params, const GridGeometry& geometry, const FloatLayer& surface);
 
   const LidarParams& params() const { return params_; }
   const HeightMipmap& mipmap() const { return mipmap_; }
@@ -48,6 +49,12 @@ class LidarEmulator {
                              std::mt19937_64& rng) const;
 
  private:
+  // What the sensor reports for a surface at `range` along unit `ray` (sensor frame), after
+  // dropout and noise; nullopt when the return is lost or leaves the range window.
+  std::optional<Eigen::Vector3d> measure(double range, const Eigen::Vector3d& ray,
+                                         const Eigen::Vector3d& world_up,
+                                         GaussianDraws& draws) const;
+
   LidarParams params_;
   HeightMipmap mipmap_;
   std::vector<Eigen::Vector3d> directions_;

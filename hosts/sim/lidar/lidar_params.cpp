@@ -48,8 +48,8 @@ void checkFields(const LidarParams& p, const Where& where) {
 void checkCrossFields(const LidarParams& p, const Where& where) {
   if (p.vertical_fov_min_deg > p.vertical_fov_max_deg)
     fail(where, "vertical_fov_deg",
-         "[min, max] = [" + number(p.vertical_fov_min_deg) + ", " +
-             number(p.vertical_fov_max_deg) + "] deg must have min <= max");
+         "[min, max] = [" + number(p.vertical_fov_min_deg) + ", " + number(p.vertical_fov_max_deg) +
+             "] deg must have min <= max");
   if (p.channels > 1 && p.vertical_fov_min_deg == p.vertical_fov_max_deg)
     fail(where, "vertical_fov_deg",
          "min must be < max when channels > 1 (" + std::to_string(p.channels) +
@@ -72,8 +72,8 @@ const ParamSchema& LidarParams::schema() {
   static const ParamSchema s{
       integerParam("channels", d.channels, 1, 128, "number of laser channels (rings)"),
       numberListParam("vertical_fov_deg",
-                      std::vector<double>{d.vertical_fov_min_deg, d.vertical_fov_max_deg}, "deg",
-                      2, -90.0, 90.0, "[min, max] elevation of the lowest and highest channel"),
+                      std::vector<double>{d.vertical_fov_min_deg, d.vertical_fov_max_deg}, "deg", 2,
+                      -90.0, 90.0, "[min, max] elevation of the lowest and highest channel"),
       numberParam("horizontal_fov_deg", d.horizontal_fov_deg, "deg", 0.01, 360.0,
                   "horizontal field of view, centred on the sensor's +x"),
       numberParam("horizontal_resolution_deg", d.horizontal_resolution_deg, "deg", 0.01, 10.0,
@@ -88,8 +88,8 @@ const ParamSchema& LidarParams::schema() {
                   "standard deviation of the Gaussian noise on each point's world z"),
       numberParam("dropout_probability", d.dropout_probability, "1", 0.0, 1.0,
                   "probability that a return is lost"),
-      numberListParam("mount_xyz_m", std::vector<double>{d.mount_xyz_m.x(), d.mount_xyz_m.y(),
-                                                         d.mount_xyz_m.z()},
+      numberListParam("mount_xyz_m",
+                      std::vector<double>{d.mount_xyz_m.x(), d.mount_xyz_m.y(), d.mount_xyz_m.z()},
                       "m", 3, -10.0, 10.0, "sensor position in the vehicle body frame"),
   };
   return s;

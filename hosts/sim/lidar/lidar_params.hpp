@@ -21,9 +21,9 @@ struct LidarParams {
   double horizontal_resolution_deg = 0.25;
   double min_range_m = 0.5;  // nearer surfaces block the ray but give no point
   double max_range_m = 30;
-  double rate_hz = 10;              // revolutions per second; the simulator schedules the scans
-  double range_noise_sd_m = 0.01;   // Gaussian, along the ray
-  double height_noise_sd_m = 0;     // Gaussian, on the world z of each point (robustness sweep)
+  double rate_hz = 10;                // revolutions per second; the simulator schedules the scans
+  double range_noise_sd_m = 0.01;     // Gaussian, along the ray
+  double height_noise_sd_m = 0;       // Gaussian, on the world z of each point (robustness sweep)
   double dropout_probability = 0.01;  // per return
   Eigen::Vector3d mount_xyz_m{0.0, 0.0, 0.35};  // sensor position in the vehicle body frame
 

@@ -36,7 +36,8 @@ struct TickResult {
   bool path_changed = false;
   // Wall time per module in ms (the paper's Table III): "fusion" (cost terms incl. Bekker and
   // the fused raster), "trigger" (re-checking the committed path: collision checks and
-  // primitive integration), "repair" (D* Lite), "reseed" (the global planner), "total".
+  // primitive integration), "repair" (D* Lite), "reseed" (the global planner), "seed" (the
+  // first global plan, from start()), "prime" (the repairer's first search), "total".
   std::map<std::string, double> timing_ms;
   std::map<std::string, double> stats;  // the repairer's counters (expansions, updated_edges)
 };

@@ -55,7 +55,8 @@ PlannerContext plannerContext(const PipelineConfig& config, const AssembledPipel
 // the distinct changed regions, which include the inputs pose terms read), and returns what
 // changed per layer.
 // `timing_ms`, if given, receives "fusion" (cost model and evaluator) and "planner_update"
-// (the plugins' onMapUpdate) in ms.
+// (the plugins' onMapUpdate; also split into "global_planner_update" and "repairer_update"),
+// in ms.
 RegionChanges applyMapChanges(
     AssembledPipeline& pipeline, std::map<std::string, double>* timing_ms = nullptr);
 

@@ -92,6 +92,35 @@ TEST(ColumnRayCast, AgreesWithTheReferenceOnRaysAlongGridLines) {
   EXPECT_GT(cases, 1000);
 }
 
+// The caster reuses what depends on the origin; its answers must be castRay's, bit for bit,
+// also from origins on cell corners (where the start cell depends on the ray's direction) and
+// from off the map.
+TEST(ColumnRayCast, TheCasterGivesCastRaysAnswersForEveryRayFromItsOrigin) {
+  std::mt19937_64 rng(77);
+  const GridGeometry g({-8.0, -4.0}, 0.5, 40, 24);
+  const FloatLayer f = randomWorld(40, 24, rng);
+  const HeightMipmap m(g, f);
+  const Eigen::Vector3d origins[] = {
+      {1.3, 2.7, 2.0}, {0.0, 1.0, 1.5}, {-9.0, 3.3, 2.5}, {12.0, 8.0, 0.8}};
+  int hits = 0;
+  for (const Eigen::Vector3d& o : origins) {
+    const ColumnRayCaster caster(m, o);
+    for (int r = 0; r < 2000; ++r) {
+      const double az = r % 8 * M_PI / 4 + (r % 3 == 0 ? 0.0 : between(rng, -M_PI, M_PI));
+      const double el = between(rng, -0.8, 0.3);
+      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                              std::sin(el));
+      const auto a = caster.cast(d, 25.0), b = castRay(m, o, d, 25.0);
+      ASSERT_EQ(a.has_value(), b.has_value());
+      if (a) {
+        ASSERT_EQ(*a, *b);
+      }
+      hits += a.has_value();
+    }
+  }
+  EXPECT_GT(hits, 1000);
+}
+
 TEST(ColumnRayCast, DownwardRayMeetsAFlatPlaneAtTheClosedFormRange) {
   const GridGeometry g({-50.0, -50.0}, 0.1, 1000, 1000);
   const FloatLayer f(1000, 1000, 0.25f);

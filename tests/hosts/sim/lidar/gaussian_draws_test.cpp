@@ -51,8 +51,8 @@ TEST(GaussianDraws, NormalsFollowTheNormalCdfIntoTheTails) {
   }
   EXPECT_LT(d, 1.95 / std::sqrt(double(n)));  // the 0.1% critical value
   const double tail = 2 * (1 - normalCdf(3.442619855899));
-  const double beyond = double(std::count_if(x.begin(), x.end(),
-                                             [](double v) { return std::abs(v) > 3.442619855899; }));
+  const double beyond = double(
+      std::count_if(x.begin(), x.end(), [](double v) { return std::abs(v) > 3.442619855899; }));
   EXPECT_NEAR(beyond, n * tail, 5 * std::sqrt(n * tail));
   EXPECT_LT(x.front(), -3.442619855899);
   EXPECT_GT(x.back(), 3.442619855899);

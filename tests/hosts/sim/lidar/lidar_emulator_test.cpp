@@ -216,6 +216,14 @@ TEST(LidarEmulator, ReturnsNearerThanMinRangeAreDiscarded) {
   for (const auto& q : scan.cloud) EXPECT_GE(vec(q).norm(), 5.0 - kFloatTol);
 }
 
+TEST(LidarEmulator, ASensorBuriedInTheGroundSeesNothing) {
+  const FlatWorld world(1.0f);
+  const LidarEmulator lidar(noiseless(), world.geometry, world.surface);
+  std::mt19937_64 rng(1);
+  // Every ray meets the column it starts in at range 0 < min_range_m.
+  EXPECT_TRUE(lidar.scan(at(0, 0, 0.5), 0.0, rng).cloud.empty());
+}
+
 TEST(LidarEmulator, UnknownCellsGiveNoPoints) {
   FlatWorld world(0.0f);
   world.block(2.0, 5.0, -40.0, 40.0, kUnknown);
@@ -319,8 +327,7 @@ TEST(LidarEmulator, RejectsBadParametersAndAMismatchedSurface) {
   LidarParams p;
   p.channels = 0;
   EXPECT_THROW(LidarEmulator(p, world.geometry, world.surface), InputError);
-  EXPECT_THROW(LidarEmulator(LidarParams{}, world.geometry, FloatLayer(10, 10, 0.0f)),
-               InputError);
+  EXPECT_THROW(LidarEmulator(LidarParams{}, world.geometry, FloatLayer(10, 10, 0.0f)), InputError);
 }
 
 }  // namespace
