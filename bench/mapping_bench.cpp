@@ -101,6 +101,10 @@ void BM_MappingScan(benchmark::State& state) {
   state.counters["transform_ms"] = total.transform_ms / n;
   state.counters["voxel_ms"] = total.filter_ms / n;
   state.counters["mosaic_ms"] = total.mosaic_ms / n;
+  state.counters["ground_ms"] = total.ground_ms / n;
+  state.counters["hits_ms"] = total.hits_ms / n;
+  state.counters["ground_cells"] = double(total.ground_cells) / n;
+  state.counters["elev_checked"] = double(total.elevation_cells_checked) / n;
   state.counters["octree_ms"] = total.octree_ms / n;
   state.counters["project_ms"] = total.projection_ms / n;
   state.counters["total_ms"] = total.total_ms / n;

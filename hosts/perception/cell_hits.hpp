@@ -2,6 +2,9 @@
 
 #include <octomap/OcTree.h>
 
+#include <cstdint>
+#include <vector>
+
 #include "tp/map/grid_geometry.hpp"
 
 namespace tp::perception {
@@ -13,7 +16,8 @@ namespace tp::perception {
 // cells, so that a post does not take its neighbours with it.
 class CellHits {
  public:
-  explicit CellHits(double cell_size);
+  // Over an nx x ny map of `cell_size` cells.
+  CellHits(double cell_size, int nx, int ny);
 
   // Records a return at map-local `p`; true if its voxel had none before. False off the key
   // space too.
@@ -26,7 +30,15 @@ class CellHits {
   std::size_t voxelCount() const { return tree_.getNumLeafNodes(); }
 
  private:
+  // Per cell the lowest and highest voxel index holding a hit (lowest > highest: none), so that
+  // a band outside them, which is most of the asking (ground cells have no hit above them), is
+  // answered without searching the tree.
+  struct Span {
+    std::int16_t lowest = 1, highest = 0;
+  };
   octomap::OcTree tree_;
+  int nx_, ny_;
+  std::vector<Span> spans_;
 };
 
 }  // namespace tp::perception

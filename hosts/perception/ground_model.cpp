@@ -10,7 +10,8 @@ GroundModel::GroundModel(const ElevationMosaic& mosaic, const CellHits& hits, Fl
     : mosaic_(mosaic),
       hits_(hits),
       prior_(std::move(prior)),
-      counted_(prior_.nx(), prior_.ny(), kUnknown),
+      residual_(prior_.nx(), prior_.ny(), kUnknown),
+      band_(prior_.nx(), prior_.ny(), kUnknown),
       stands_(std::size_t(prior_.nx()) * std::size_t(prior_.ny()), 0),
       ground_(stands_.size(), 0),
       grid_(
@@ -18,6 +19,7 @@ GroundModel::GroundModel(const ElevationMosaic& mosaic, const CellHits& hits, Fl
           std::max(1, int(std::lround(params.residual_spacing_m / mosaic.geometry().resolution()))),
           params.residual_prior_cells),
       step_(float(params.ground_step_m)),
+      residual_max_(float(params.residual_max_m)),
       band_low_(params.obstacle_min_height_m),
       band_high_(params.obstacle_max_height_m),
       radius_(int(std::floor(params.ground_radius_m / mosaic.geometry().resolution() + 1e-9))),
@@ -35,39 +37,24 @@ GroundModel::GroundModel(const ElevationMosaic& mosaic, const CellHits& hits, Fl
                    [](const Offset& a, const Offset& b) { return a.allowance < b.allowance; });
 }
 
+template <bool kChecked>
 GroundModel::Neighbourhood GroundModel::neighbourhood(CellIndex c) const {
   Neighbourhood n{std::numeric_limits<float>::infinity(), false, false, false};
-  const bool own = mosaic_.observed(c);
-  const float r = own ? residual(c) : 0.0f;
+  const float r = residual_[c];  // NaN where unobserved: then no neighbour supports it
   for (const Offset& o : offsets_) {
     const CellIndex q{c.ix + o.dx, c.iy + o.dy};
-    if (!onMap(q) || !mosaic_.observed(q)) continue;
-    const float rq = residual(q);
+    if (kChecked && !onMap(q)) continue;
+    const float rq = residual_[q];
+    if (std::isnan(rq)) continue;
     n.bound = std::min(n.bound, rq + o.allowance - step_);
     n.any = true;
     if (stands(q)) {
       n.standing = true;
-    } else if (own && std::abs(rq - r) <= o.allowance) {
+    } else if (std::abs(rq - r) <= o.allowance) {
       n.support = true;
     }
   }
   return n;
-}
-
-bool GroundModel::isGround(CellIndex c, const Neighbourhood& n) const {
-  return mosaic_.observed(c) && n.any && residual(c) <= n.bound + step_ &&
-         (n.support || !stands(c));
-}
-
-bool GroundModel::isGround(CellIndex c) const { return isGround(c, neighbourhood(c)); }
-
-std::optional<double> GroundModel::bandGround(CellIndex c) const {
-  const Neighbourhood n = neighbourhood(c);
-  if (!n.any) return std::nullopt;
-  if (isGround(c, n)) return mosaic_.mean(c);
-  // Off the ground: no higher than any neighbour allows, nor than its own lowest return.
-  const float own = mosaic_.observed(c) ? residual(c) : n.bound;
-  return double(priorOrZero(c)) + std::min(n.bound, own);
 }
 
 float GroundModel::elevation(CellIndex c) const {
@@ -76,15 +63,38 @@ float GroundModel::elevation(CellIndex c) const {
   return correction == 0.0f ? prior_[c] : prior_[c] + correction;  // NaN stays unknown
 }
 
-void GroundModel::classify(const CellSet& affected, double epsilon, CellSet& elevation_cells) {
+bool GroundModel::level(CellIndex c) const {
+  if (!mosaic_.observed(c) || std::isnan(prior_[c])) return false;
+  return std::abs(double(mosaic_.mean(c)) - prior_[c] - grid_.at(c)) < band_low_;
+}
+
+void GroundModel::classify(const CellSet& affected, double epsilon, CellSet& band_moved,
+                           CellSet& elevation_cells) {
   for (const CellIndex& c : affected.cells()) {
-    const Neighbourhood n = neighbourhood(c);
-    const bool ground = isGround(c, n);
+    const bool inside =
+        c.ix >= radius_ && c.iy >= radius_ && c.ix < nx_ - radius_ && c.iy < ny_ - radius_;
+    const Neighbourhood n = inside ? neighbourhood<false>(c) : neighbourhood<true>(c);
+    const float r = residual_[c];
+    const bool observed = !std::isnan(r);
+    const bool ground = observed && n.any && r <= n.bound + step_ && (n.support || !stands(c));
     ground_[index(c)] = ground;
+
+    float band = kUnknown;
+    if (ground) {
+      band = mosaic_.mean(c);
+    } else if (n.any) {
+      band = priorOrZero(c) + (observed ? std::min(n.bound, r) : n.bound);
+    }
+    float& cached = band_[c];
+    if (std::isnan(band) != std::isnan(cached) || std::abs(band - cached) > epsilon)
+      band_moved.insert(c);
+    cached = band;
+
     // Only ground well clear of anything standing teaches the prior's error: a face seen before
     // the ground around it passes for ground, and would spread its height over the gaps.
-    const bool clear = ground && !stands(c) && !n.standing && !std::isnan(prior_[c]);
-    grid_.set(c, clear ? residual(c) : kUnknown);
+    const bool teaches = ground && !stands(c) && !n.standing && !std::isnan(prior_[c]) &&
+                         std::abs(r) <= residual_max_;
+    grid_.set(c, teaches ? r : kUnknown);
     elevation_cells.insert(c);
   }
   grid_.takeMoved(epsilon, elevation_cells);
@@ -106,9 +116,10 @@ void GroundModel::addWindow(CellIndex c, CellSet& affected) const {
 void GroundModel::collectAffected(const CellSet& touched, double threshold, CellSet& affected) {
   for (const CellIndex& c : touched.cells()) {
     const float m = mosaic_.mean(c);
-    float& counted = counted_[c];
-    if (std::abs(double(m) - counted) <= threshold) continue;  // NaN (first sighting) goes on
-    counted = m;
+    float& r = residual_[c];
+    const float now = m - priorOrZero(c);
+    if (std::abs(double(now) - r) <= threshold) continue;  // NaN (first sighting) goes on
+    r = now;
     stands_[index(c)] = computeStands(c);
     addWindow(c, affected);
   }

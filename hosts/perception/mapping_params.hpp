@@ -36,9 +36,14 @@ struct MappingParams {
   double clear_max_probability = 0.2;
   int clear_min_free_voxels = 1;
   // The obstacle band above the ground estimate; occupied voxels outside it (the ground itself,
-  // overhangs) are not obstacles.
-  double obstacle_min_height_m = 0.25;
+  // overhangs) are not obstacles. 0.15 m: a step the Jackal's 0.098 m wheels cannot climb, and
+  // clear of ground returns with the per-cell hits (see README.md).
+  double obstacle_min_height_m = 0.15;
   double obstacle_max_height_m = 1.5;
+  // Returns are binned this much farther from the sensor, horizontally (4 sd of the simulated
+  // LiDAR's 1 cm range noise): a face's returns then fall in the face's cell, not in the free
+  // one in front.
+  double hit_depth_m = 0.04;
 
   // Telling the ground from an obstacle's face (ground_model.hpp): a cell whose height above the
   // prior rises more than ground_step_m + ground_slope * distance above that of an observed
@@ -49,8 +54,11 @@ struct MappingParams {
   // The prior's error, learned on the ground cells, is spread over the cells between them on
   // nodes residual_spacing_m apart (residual_grid.hpp); the prior counts as
   // residual_prior_cells observations of no error at each node.
-  double residual_spacing_m = 1.0;
-  double residual_prior_cells = 16.0;
+  double residual_spacing_m = 0.5;
+  double residual_prior_cells = 0.5;
+  // A residual beyond this is no error of the prior's but an obstacle's face that passed for
+  // ground (seen before any ground around it), and teaches the grid nothing.
+  double residual_max_m = 0.3;
 
   // Elevation mosaic (Fankhauser et al., elevation_mapping): sd = a + b * range per point.
   double elevation_noise_sd_m = 0.02;          // a

@@ -65,7 +65,7 @@ TerrainMapper::TerrainMapper(TerrainMap& belief, MappingParams params)
       columns_(std::size_t(columns_nx_) * columns_ny_,
                Column{0, 0, std::numeric_limits<std::int32_t>::min()}),
       mosaic_(belief.geometry(), params_.mahalanobis_gate),
-      hits_(belief.geometry().resolution()),
+      hits_(belief.geometry().resolution(), belief.geometry().nx(), belief.geometry().ny()),
       ground_(mosaic_, hits_, priorOf(belief), params_),
       octree_(params_),
       in_range_(new pcl::PointCloud<pcl::PointXYZ>),
@@ -76,6 +76,7 @@ TerrainMapper::TerrainMapper(TerrainMap& belief, MappingParams params)
       soil_changed_(local_.nx(), local_.ny()),
       ground_moved_(local_.nx(), local_.ny()),
       elevation_cells_(local_.nx(), local_.ny()),
+      band_moved_(local_.nx(), local_.ny()),
       recheck_(columns_nx_, columns_ny_),
       considered_(columns_nx_, columns_ny_) {
   if (ground_.radiusCells() < 1)
@@ -114,8 +115,9 @@ std::vector<MapChange> TerrainMapper::integrate(const LidarScan& scan) {
   cropAndTransform(scan, to_local);
   voxelFilter();
   fuseElevation(origin);
-  recordHits();
   classifyGround();
+  recordHits();
+  classifyGround();  // the cells around those that started to stand
   writeElevation();
   if (scans_ % params_.octree_every_n_scans == 0) integrateOctree(origin);
   projectOccupancy();
@@ -136,10 +138,33 @@ void TerrainMapper::cropAndTransform(const LidarScan& scan, const Eigen::Isometr
   }
   // In double up to here: the map origin may be a UTM coordinate, the local frame is small.
   const Eigen::Affine3f to_local_f(to_local.matrix().cast<float>());
-  pcl::transformPointCloud(*in_range_, *local_cloud_, to_local_f);
+  if (in_range_->empty()) {
+    local_cloud_->clear();  // (PCL warns about assigning an empty cloud)
+  } else {
+    pcl::transformPointCloud(*in_range_, *local_cloud_, to_local_f);
+    binBeyond(to_local.translation().cast<float>());
+  }
   last_.points_in = std::int64_t(scan.cloud.size());
   last_.points_in_range = std::int64_t(in_range_->size());
   last_.transform_ms = msSince(t0);
+}
+
+// Each return is moved hit_depth_m farther from the sensor, horizontally, before it is binned:
+// the surface it came from lies within the range noise of it, so a return off an obstacle's face
+// (whose cell lies behind the face) would otherwise fall, half the time, into the free cell in
+// front of it, which the mosaic would then hold at the face's height and the occupancy would
+// mark. On the ground the move is along the surface: the height is that of a point hit_depth_m
+// away, a few millimetres off on a slope.
+void TerrainMapper::binBeyond(const Eigen::Vector3f& origin) {
+  const auto depth = float(params_.hit_depth_m);
+  if (depth == 0.0f) return;
+  for (pcl::PointXYZ& p : *local_cloud_) {
+    const float dx = p.x - origin.x(), dy = p.y - origin.y();
+    const float d = std::hypot(dx, dy);
+    if (d <= 0.0f) continue;
+    p.x += depth * dx / d;
+    p.y += depth * dy / d;
+  }
 }
 
 void TerrainMapper::voxelFilter() {
@@ -188,9 +213,12 @@ void TerrainMapper::fuseElevation(const Eigen::Vector3f& origin) {
 }
 
 void TerrainMapper::classifyGround() {
+  if (ground_moved_.empty()) return;
   const auto t0 = SteadyClock::now();
-  ground_.classify(ground_moved_, 0.5 * params_.elevation_update_threshold_m, elevation_cells_);
-  last_.ground_cells = std::int64_t(ground_moved_.size());
+  ground_.classify(ground_moved_, 0.5 * params_.elevation_update_threshold_m, band_moved_,
+                   elevation_cells_);
+  last_.ground_cells += std::int64_t(ground_moved_.size());
+  ground_moved_.clear();
   last_.ground_ms += msSince(t0);
 }
 
@@ -214,14 +242,15 @@ void TerrainMapper::writeElevation() {
   last_.ground_ms += msSince(t0);
 }
 
-// Returns above the ground go into the per-cell hits (those at the ground can never lie in a
-// band: the ground estimate is an upper bound, off by at most the margin). A hit in a voxel
-// that had none may make its cell an obstacle without any octree voxel crossing a threshold
-// (the column's voxel was occupied already, by a neighbouring cell): its column is re-projected.
+// Returns above the ground go into the per-cell hits. Those more than ground_step_m below the
+// band's floor are left out (the ground returns, most of them): they could enter a band only if
+// the cell's ground dropped by more than that later. A hit in a voxel that had none may make its
+// cell an obstacle without any octree voxel crossing a threshold (the column's voxel was occupied
+// already, by a neighbouring cell): its column is re-projected.
 void TerrainMapper::recordHits() {
   const auto t0 = SteadyClock::now();
   const double lo = params_.obstacle_min_height_m, hi = params_.obstacle_max_height_m;
-  const double margin = params_.ground_step_m + params_.ground_slope * params_.ground_radius_m;
+  const double margin = params_.ground_step_m;
   const FloatLayer& occupancy = belief_.floatLayer(layers::kOccupancy);
   return_ground_.resize(filtered_.size());
   for (std::size_t i = 0; i < filtered_.size(); ++i) {
@@ -304,7 +333,7 @@ bool TerrainMapper::inBandOf(CellIndex col, int iz, bool hit) const {
     for (int ix = cells.ix0; ix < cells.ix1; ++ix) {
       const float v = occupancy(ix, iy);
       if (hit ? isOccupied(v) : v == 0.0f) continue;  // nothing this voxel could change
-      const std::optional<double> g = ground_.bandGround({ix, iy});
+      const std::optional<double> g = hit ? ground_.bandGround({ix, iy}) : clearingGround({ix, iy});
       if (g && iz >= octree_.bandLow(*g + params_.obstacle_min_height_m) &&
           iz <= octree_.bandHigh(*g + params_.obstacle_max_height_m))
         return true;
@@ -316,7 +345,7 @@ void TerrainMapper::projectOccupancy() {
   const auto t0 = SteadyClock::now();
   // A ground estimate that moved moves its cells' bands: re-project where the column has
   // evidence that a band could now include (a hit above the new band's floor, an obstacle).
-  for (const CellIndex& c : ground_moved_.cells()) {
+  for (const CellIndex& c : band_moved_.cells()) {
     const CellIndex col = columnOf(c);
     if (!considered_.insert(col) || recheck_.contains(col)) continue;
     const Column& k = column(col);
@@ -329,14 +358,17 @@ void TerrainMapper::projectOccupancy() {
   last_.columns_rechecked = std::int64_t(recheck_.size());
   recheck_.clear();
   considered_.clear();
-  ground_moved_.clear();
+  band_moved_.clear();
   last_.projection_ms += msSince(t0);
 }
 
-// An occupied band makes a cell 1 only if the cell itself returned a point in its band: the
-// voxel column spans several cells. Without one the cell keeps its value (no free-space evidence
-// either: the voxel is occupied).
+// An occupied band makes a cell 1 only if its ground is known and the cell itself returned a
+// point in its band: the voxel column spans several cells. Without one the cell keeps its value (no
+// free-space evidence either: the voxel is occupied). A free band clears an obstacle only where the
+// cell's own surface is level with the terrain around (GroundModel::level): above a boulder's dome
+// or a pit's floor the band is free too, and those are obstacles all the same.
 void TerrainMapper::recheckColumn(CellIndex col) {
+  const FloatLayer& occupancy = belief_.floatLayer(layers::kOccupancy);
   const double min_h = params_.obstacle_min_height_m, max_h = params_.obstacle_max_height_m;
   const CellRegion cells = cellsOfColumn(col);
   // Neighbouring cells mostly share a band: ask the octree once per distinct band.
@@ -344,7 +376,8 @@ void TerrainMapper::recheckColumn(CellIndex col) {
   BandVerdict verdict = BandVerdict::unknown;
   for (int iy = cells.iy0; iy < cells.iy1; ++iy)
     for (int ix = cells.ix0; ix < cells.ix1; ++ix) {
-      const std::optional<double> g = ground_.bandGround({ix, iy});
+      const bool known = ground_.bandGround({ix, iy}).has_value();
+      const std::optional<double> g = clearingGround({ix, iy});
       if (!g) continue;
       const int band_lo = octree_.bandLow(*g + min_h);
       const int band_hi = octree_.bandHigh(*g + max_h);
@@ -354,11 +387,22 @@ void TerrainMapper::recheckColumn(CellIndex col) {
         verdict = octree_.band(col.ix, col.iy, lo, hi);
       }
       if (verdict == BandVerdict::free) {
-        setOccupancy({ix, iy}, 0.0f);
-      } else if (verdict == BandVerdict::occupied && hits_.any({ix, iy}, *g + min_h, *g + max_h)) {
+        if (!isOccupied(occupancy(ix, iy)) || ground_.level({ix, iy})) setOccupancy({ix, iy}, 0.0f);
+      } else if (verdict == BandVerdict::occupied && known &&
+                 hits_.any({ix, iy}, *g + min_h, *g + max_h)) {
         setOccupancy({ix, iy}, 1.0f);
       }
     }
+}
+
+// Where the ground is unknown the prior may still say where free space would be: a cell there
+// returned nothing (or it would have an observed neighbour), so only clearing is at stake, and
+// clearing an obstacle needs its surface seen level (GroundModel::level) besides.
+std::optional<double> TerrainMapper::clearingGround(CellIndex cell) const {
+  if (const std::optional<double> g = ground_.bandGround(cell)) return g;
+  const float prior = ground_.prior()[cell];
+  if (std::isnan(prior)) return std::nullopt;
+  return prior;
 }
 
 double TerrainMapper::columnGround(CellIndex col) const {

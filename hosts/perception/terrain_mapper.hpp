@@ -40,14 +40,15 @@ namespace tp::perception {
 // elsewhere on observed cells, the prior on cells never observed.
 //
 // Occupancy projection: a cell's obstacle band is the voxels of its column whose centres lie
-// in [g + obstacle_min_height_m, g + obstacle_max_height_m], g its ground (GroundModel; a cell
-// whose ground is unknown is left as it is). The cell is 1 when a band voxel is occupied AND
-// the cell itself returned a point in its band (CellHits: a 0.2 m voxel column spans 2 x 2
-// cells). It becomes 0 only when no band voxel is occupied and clear_min_free_voxels of them
-// are confidently free (probability <= clear_max_probability, several misses from unknown): so
-// a prior obstacle, or one the octree saw and no longer sees, is cleared only on confident
-// free-space evidence, never on a lack of hits. Otherwise the cell keeps its value (the prior
-// where never observed).
+// in [g + obstacle_min_height_m, g + obstacle_max_height_m], g its ground (GroundModel). The
+// cell is 1 when its ground is known, a band voxel is occupied AND the cell itself returned a
+// point in its band (CellHits: a 0.2 m voxel column spans 2 x 2 cells). It becomes 0 only when
+// no band voxel is occupied and clear_min_free_voxels of them are confidently free
+// (probability <= clear_max_probability, several misses from unknown), the band taken from the
+// prior where the ground is unknown; an obstacle besides only where its own surface was seen
+// level with the terrain (not a boulder's top, not a pit's floor). So a prior obstacle, or one
+// the octree saw and no longer sees, is cleared only on confident free-space evidence, never on
+// a lack of hits. Otherwise the cell keeps its value (the prior where never observed).
 class TerrainMapper {
  public:
   // `belief` must outlive the mapper and keep its geometry; its `elevation` and `occupancy`
@@ -66,7 +67,7 @@ class TerrainMapper {
 
   const ElevationMosaic& mosaic() const { return mosaic_; }
   const GroundModel& ground() const { return ground_; }
-  const CellHits& hitsForDebug() const { return hits_; }
+  const CellHits& cellHits() const { return hits_; }
   const OccupancyOctree& octree() const { return octree_; }
   const MappingParams& params() const { return params_; }
   const MappingStats& lastStats() const { return last_; }    // of the last integrate()
@@ -80,6 +81,7 @@ class TerrainMapper {
   };
 
   void cropAndTransform(const LidarScan& scan, const Eigen::Isometry3d& sensor_to_local);
+  void binBeyond(const Eigen::Vector3f& origin);
   void voxelFilter();
   void fuseElevation(const Eigen::Vector3f& origin);
   void writeElevation();
@@ -94,6 +96,7 @@ class TerrainMapper {
   void projectOccupancy();
   void recheckColumn(CellIndex column);
   double columnGround(CellIndex column) const;  // the lowest of its cells' (NaN: none known)
+  std::optional<double> clearingGround(CellIndex cell) const;
   CellRegion cellsOfColumn(CellIndex column) const;
   CellIndex columnOf(CellIndex cell) const {
     return {cell.ix / cells_per_voxel_, cell.iy / cells_per_voxel_};
@@ -125,8 +128,9 @@ class TerrainMapper {
   std::vector<float> clear_fraction_;  // per filtered return: the part of its ray to clear
   OctreeUpdate update_;
   CellSet touched_, elevation_changed_, occupancy_changed_, soil_changed_;
-  CellSet ground_moved_;     // cells whose ground may have changed this scan
+  CellSet ground_moved_;     // cells to classify anew
   CellSet elevation_cells_;  // cells whose elevation may have changed this scan
+  CellSet band_moved_;       // cells whose band ground moved this scan
   CellSet recheck_;          // voxel columns, deduplicated
   CellSet considered_;       // voxel columns whose ground moved, deduplicated
   std::int64_t scans_ = 0;

@@ -56,6 +56,7 @@ json runSummary(const RunResult& r, const std::string& commit) {
           {"repairs", r.repairs},
           {"reseeds", r.reseeds},
           {"repairs_per_100m", per_100m},
+          {"repair_failures", r.repair_failures},
           {"tick_ms", tickTimes(r)},
           {"oracle_cost", optionalNumber(r.oracle_cost)},
           {"feasible", r.oracle_run ? json(r.feasible) : json(nullptr)},

@@ -233,6 +233,7 @@ class Simulation::Trial {
     r_.planning_cpu_ms += planningMs(res.timing_ms);
     if (res.action == HybridAction::repaired) ++r_.repairs;
     if (res.action == HybridAction::reseeded) ++r_.reseeds;
+    if (!res.repair_failure.empty()) ++r_.repair_failures[res.repair_failure];
     if (res.path_changed || res.action == HybridAction::seeded)
       r_.plans.push_back({t, toString(res.action), res.trigger, hybrid_.committed()});
   }

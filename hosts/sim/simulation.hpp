@@ -45,6 +45,7 @@ struct RunResult {
   double planning_cpu_ms = 0;        // seed + repairs + re-seeds + triggers + planner updates
   double sim_time_s = 0, wall_time_s = 0;
   int repairs = 0, reseeds = 0;
+  std::map<std::string, int> repair_failures;  // why a triggered repair was not used, and how often
   // Per tick, ms: the planner's modules (TickResult timing_ms keys, "total" = the planner's own
   // tick) and the host's "lidar" (emulation) and "mapping" (clouds to the belief).
   std::map<std::string, std::vector<double>> tick_ms;

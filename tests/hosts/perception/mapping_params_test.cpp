@@ -79,6 +79,27 @@ TEST(MappingParams, CrossFieldRulesNameTheParameter) {
             std::string::npos);
 }
 
+TEST(MappingParams, ErrorsPointAtWhereTheValueWasWritten) {
+  ParamValues v = ParamValues::defaultsOf(MappingParams::schema());
+  v.set("clearing_range_m", 40.0, SourceMark{"configs/run.yaml", 12, 5});
+  std::string e = errorOf(v);
+  EXPECT_EQ(e.rfind("configs/run.yaml:12:5: mapping.clearing_range_m = 40: ", 0), 0u) << e;
+  EXPECT_NE(e.find("mapping.max_range_m (30 m)"), std::string::npos) << e;
+  // The rule names the parameter a user would change, and points at that one.
+  v = ParamValues::defaultsOf(MappingParams::schema());
+  v.set("obstacle_min_height_m", 1.4, SourceMark{"a.yaml", 3, 7});
+  v.set("obstacle_max_height_m", 1.5, SourceMark{"a.yaml", 4, 7});
+  e = errorOf(v);
+  EXPECT_EQ(e.rfind("a.yaml:4:7: mapping.obstacle_max_height_m = 1.5: ", 0), 0u) << e;
+  // A range error too.
+  v = ParamValues::defaultsOf(MappingParams::schema());
+  v.set("voxel_leaf_m", -1.0, SourceMark{"b.yaml", 9, 3});
+  EXPECT_EQ(errorOf(v).rfind("b.yaml:9:3: mapping.voxel_leaf_m", 0), 0u) << errorOf(v);
+  // A default (no file) gets no prefix.
+  EXPECT_EQ(errorOf(defaultsWith("clearing_range_m", 40.0)).rfind("mapping.clearing_range_m", 0),
+            0u);
+}
+
 TEST(MappingParams, ValidateChecksAStructBuiltInCode) {
   MappingParams p;
   p.mahalanobis_gate = 0.0;

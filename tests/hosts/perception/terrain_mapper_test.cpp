@@ -97,32 +97,60 @@ TEST(TerrainMapper, APlaneFromSeveralScansConvergesToTheTrueHeights) {
 
   const ElevationMosaic& m = mapper.mosaic();
   const FloatLayer& elevation = layer(belief, layers::kElevation);
-  int observed = 0, within = 0, shrunk = 0, both = 0;
+  // Cells two residual-grid spacings (0.5 m) from every observed cell keep the prior.
+  const int reach = 2 * 5;
+  auto nearObserved = [&](int ix, int iy) {
+    for (int dy = -reach; dy <= reach; ++dy)
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const CellIndex q{ix + dx, iy + dy};
+        if (belief.geometry().contains(q) && m.observed(q)) return true;
+      }
+    return false;
+  };
+  int observed = 0, ground = 0, within = 0, shrunk = 0, both = 0, corrected = 0, kept = 0;
   double sum_sq = 0;
   for (int iy = 0; iy < 200; ++iy)
     for (int ix = 0; ix < 200; ++ix) {
       const CellIndex c{ix, iy};
+      const Eigen::Vector2d p = belief.geometry().cellCenter(c);
+      const double truth = scene.groundAt(p.x(), p.y());
       if (!m.observed(c)) {
-        EXPECT_EQ(elevation[c], 0.0f);  // the prior
+        if (!nearObserved(ix, iy)) {
+          ++kept;
+          EXPECT_TRUE(sameBits(elevation[c], 0.0f)) << ix << "," << iy;  // the prior
+        } else if (elevation[c] != 0.0f) {
+          // Corrected by the ground around (the plane's residual to a flat prior is the plane).
+          ++corrected;
+          // No farther from it than the prior, give or take the plane's rise over a spacing.
+          EXPECT_LE(std::abs(elevation[c] - truth), std::abs(truth) + 0.03) << ix << "," << iy;
+        }
         continue;
       }
       ++observed;
-      const Eigen::Vector2d p = belief.geometry().cellCenter(c);
-      const double err = m.mean(c) - scene.groundAt(p.x(), p.y());
+      const double err = m.mean(c) - truth;
       sum_sq += err * err;
       EXPECT_LT(std::abs(err), 0.06) << ix << "," << iy;
       // Within 3 sd of the estimate, plus the slope across a return's offset in its cell.
       if (std::abs(err) <= 3 * std::sqrt(m.variance(c)) + 0.004) ++within;
-      EXPECT_LE(std::abs(elevation[c] - m.mean(c)), 0.02 + 1e-6);
+      // A cell is looked at again once its mosaic moved by elevation_update_threshold_m (2 cm)
+      // since it last was, and written if that moved it by the threshold from what the belief
+      // holds: the two drifts add up.
+      if (mapper.ground().isGround(c)) {
+        ++ground;
+        EXPECT_LE(std::abs(elevation[c] - m.mean(c)), 2 * 0.02 + 1e-6);
+      }
       if (!std::isnan(first_variance[c])) {
         ++both;
         if (m.variance(c) < first_variance[c]) ++shrunk;
       }
     }
   ASSERT_GT(observed, 2000);
+  EXPECT_GE(ground, 0.99 * observed);  // a plane is ground everywhere but at lone returns
   EXPECT_LT(std::sqrt(sum_sq / observed), 0.01);
   EXPECT_GE(within, 0.99 * observed);
   EXPECT_GE(shrunk, 0.95 * both);
+  EXPECT_GT(corrected, 1000);
+  EXPECT_GT(kept, 1000);
 }
 
 TEST(TerrainMapper, ABoxBecomesOccupiedAndTheGroundStaysFree) {
@@ -163,19 +191,25 @@ TEST(TerrainMapper, APriorObstacleThatIsNotThereIsClearedOnlyAfterEnoughScans) {
   FlatWorld w;
   TerrainMap belief = prior(200, 200, 0.0f, 0.0f);
   FloatLayer& occ = belief.floatLayer(layers::kOccupancy);
-  const CellRegion patch{120, 98, 124, 102};  // x in [12.0, 12.4), y in [9.8, 10.2)
+  // x in [14.0, 14.4), y in [9.8, 10.2), ahead of a sensor driving 0.1 m per scan: an
+  // obstacle is cleared only where its own surface was seen level with the ground (an unseen
+  // one may be a pit), so the rings must sweep it.
+  const CellRegion patch{140, 98, 144, 102};
   for (int iy = patch.iy0; iy < patch.iy1; ++iy)
     for (int ix = patch.ix0; ix < patch.ix1; ++ix) occ(ix, iy) = 1.0f;
   TerrainMapper mapper(belief, everyScan());
   NormalSource noise(11);
+  auto scanAt = [&](int i) {
+    return scanScene(w.scene, w.lidar, w.sensor + Eigen::Vector3d(0.1 * i, 0.0, 0.0), 0.0, &noise);
+  };
 
-  mapper.integrate(scanScene(w.scene, w.lidar, w.sensor, 0.0, &noise));
+  mapper.integrate(scanAt(0));
   for (int iy = patch.iy0; iy < patch.iy1; ++iy)
     for (int ix = patch.ix0; ix < patch.ix1; ++ix) EXPECT_EQ(occ(ix, iy), 1.0f);
 
   CellRegion cleared;
-  for (int i = 0; i < 6; ++i) {
-    const auto changes = mapper.integrate(scanScene(w.scene, w.lidar, w.sensor, 0.0, &noise));
+  for (int i = 1; i <= 10; ++i) {
+    const auto changes = mapper.integrate(scanAt(i));
     cleared = cleared.united(regionOf(changes, layers::kOccupancy));
   }
   for (int iy = patch.iy0; iy < patch.iy1; ++iy)
@@ -183,6 +217,61 @@ TEST(TerrainMapper, APriorObstacleThatIsNotThereIsClearedOnlyAfterEnoughScans) {
       EXPECT_EQ(occ(ix, iy), 0.0f) << ix << "," << iy;
       EXPECT_TRUE(cleared.contains({ix, iy}));
     }
+}
+
+// A 0.1 m post fills one cell of a 0.2 m octree column; its returns' noise straddles the face
+// it shows the sensor. The cells next to it, in its column or in front of it, stay free.
+TEST(TerrainMapper, APostDoesNotTakeItsNeighboursWithIt) {
+  FlatWorld w;
+  w.scene.boxes.push_back({world(14.0, 10.0, -1.0), world(14.1, 10.1, 1.2)});  // cell (140, 100)
+  TerrainMap belief = prior(200, 200, 0.0f, 0.0f);
+  TerrainMapper mapper(belief, everyScan());
+  NormalSource noise(41);
+  for (int i = 0; i < 6; ++i) mapper.integrate(scanScene(w.scene, w.lidar, w.sensor, 0.0, &noise));
+  const FloatLayer& occ = layer(belief, layers::kOccupancy);
+  EXPECT_EQ(occ(140, 100), 1.0f);
+  int occupied = 0;
+  for (int iy = 90; iy < 110; ++iy)
+    for (int ix = 130; ix < 150; ++ix) {
+      occupied += occ(ix, iy) == 1.0f;
+    }
+  EXPECT_EQ(occupied, 1);
+  for (const CellIndex c :
+       {CellIndex{141, 100}, CellIndex{140, 101}, CellIndex{141, 101}, CellIndex{139, 100}})
+    EXPECT_EQ(occ[c], 0.0f) << c.ix << "," << c.iy;
+  // And its face is no step in the elevation: the cell shows the ground under it.
+  EXPECT_NEAR(layer(belief, layers::kElevation)(140, 100), 0.0f, 0.03);
+}
+
+// A boulder the prior knows, lower than the sensor: the band over its top is free space, but its
+// top is no ground, and the cells stay obstacles. (Its top lies two voxels above the band's
+// floor: a top within the voxel the band starts in leaves that voxel mostly free space.) Beside it,
+// the prior obstacle that is not there is cleared.
+TEST(TerrainMapper, APriorObstacleWhoseTopIsSeenIsNotClearedByTheFreeSpaceAboveIt) {
+  FlatWorld w;
+  w.scene.boxes.push_back({world(13.0, 9.5, -1.0), world(14.0, 10.5, 0.5)});
+  TerrainMap belief = prior(200, 200, 0.0f, 0.0f);
+  FloatLayer& occ = belief.floatLayer(layers::kOccupancy);
+  const CellRegion boulder{130, 95, 140, 105}, ghost{130, 110, 134, 114};
+  for (const CellRegion& r : {boulder, ghost})
+    for (int iy = r.iy0; iy < r.iy1; ++iy)
+      for (int ix = r.ix0; ix < r.ix1; ++ix) occ(ix, iy) = 1.0f;
+  TerrainMapper mapper(belief, everyScan());
+  NormalSource noise(43);
+  for (int i = 0; i < 15; ++i) {
+    const Eigen::Vector3d sensor = w.sensor + Eigen::Vector3d(0.1 * i - 2.0, 0.0, 0.0);
+    mapper.integrate(scanScene(w.scene, w.lidar, sensor, 0.0, &noise));
+  }
+  int top_seen = 0;
+  for (int iy = boulder.iy0; iy < boulder.iy1; ++iy)
+    for (int ix = boulder.ix0; ix < boulder.ix1; ++ix) {
+      EXPECT_EQ(occ(ix, iy), 1.0f) << ix << "," << iy;
+      top_seen += mapper.mosaic().observed({ix, iy}) &&
+                  std::abs(mapper.mosaic().mean({ix, iy}) - 0.5f) < 0.05f;
+    }
+  EXPECT_GT(top_seen, 5);
+  for (int iy = ghost.iy0; iy < ghost.iy1; ++iy)
+    for (int ix = ghost.ix0; ix < ghost.ix1; ++ix) EXPECT_EQ(occ(ix, iy), 0.0f) << ix << "," << iy;
 }
 
 TEST(TerrainMapper, OverhangsAboveTheBandAreNotObstacles) {
@@ -252,7 +341,11 @@ TEST(TerrainMapper, ReturnedRegionsAreExactlyTheBoundingBoxOfWhatChanged) {
   lidar.azimuth_step_deg = 0.5;
   lidar.range_noise_sd_m = 0.02;
   TerrainMap belief = prior(300, 200, 0.0f, 0.0f);
-  belief.floatLayer(layers::kOccupancy)(150, 150) = 1.0f;  // a prior obstacle that is not there
+  FloatLayer& prior_elevation = belief.floatLayer(layers::kElevation);
+  for (int iy = 0; iy < 200; ++iy)
+    for (int ix = 0; ix < 300; ++ix)  // a prior 10 cm off
+      prior_elevation(ix, iy) = float(0.04 * (0.1 * ix + 0.05) + 0.1);
+  belief.floatLayer(layers::kOccupancy)(140, 120) = 1.0f;  // a prior obstacle that is not there
   TerrainMapper mapper(belief, everyScan());
   NormalSource noise(17);
   for (int i = 0; i < 15; ++i) {
@@ -271,7 +364,7 @@ TEST(TerrainMapper, ReturnedRegionsAreExactlyTheBoundingBoxOfWhatChanged) {
     EXPECT_EQ(belief.labelLayer(layers::kSoilLabel).data(),
               before.labelLayer(layers::kSoilLabel).data());
   }
-  EXPECT_EQ(layer(belief, layers::kOccupancy)(150, 150), 0.0f);
+  EXPECT_EQ(layer(belief, layers::kOccupancy)(140, 120), 0.0f);
   EXPECT_EQ(layer(belief, layers::kOccupancy)[cellAt(belief, 14.05, 9.2)], 1.0f);
 }
 
@@ -471,6 +564,22 @@ TEST(TerrainMapper, BadSetupsAreInputErrorsNamingTheParameter) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("key space"), std::string::npos);
+  }
+  p = {};
+  p.ground_radius_m = 0.05;  // reaches no neighbour of a 0.1 m cell
+  try {
+    TerrainMapper m(belief, p);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mapping.ground_radius_m"), std::string::npos);
+  }
+  p = {};
+  p.residual_spacing_m = 0.55;
+  try {
+    TerrainMapper m(belief, p);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mapping.residual_spacing_m"), std::string::npos);
   }
   TerrainMap bare(GridGeometry({0, 0}, 0.1, 10, 10));
   TerrainMapper m(bare, MappingParams{});
