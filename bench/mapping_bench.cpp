@@ -116,11 +116,12 @@ void BM_MappingScan(benchmark::State& state) {
   state.counters["octree_nodes"] = double(mapper->octree().nodeCount());
 }
 // The defaults at the Jackal's mount height (0.35 m, hosts/sim/lidar) first; then the octree
-// at every scan, a finer octree, clearing to the full 30 m, an R-Gator-high sensor (2 m), and
-// the changes as 3.2 m tiles.
+// at every scan and at every third, a finer octree, clearing to the full 30 m, an R-Gator-high
+// sensor (2 m), and the changes as 3.2 m tiles.
 BENCHMARK(BM_MappingScan)
     ->Args({20, 10, 35, 2, 0})
     ->Args({20, 10, 35, 1, 0})
+    ->Args({20, 10, 35, 3, 0})
     ->Args({10, 10, 35, 2, 0})
     ->Args({20, 30, 35, 2, 0})
     ->Args({20, 10, 200, 2, 0})

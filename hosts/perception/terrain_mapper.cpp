@@ -396,8 +396,8 @@ void TerrainMapper::recheckColumn(CellIndex col) {
 }
 
 // Where the ground is unknown the prior may still say where free space would be: a cell there
-// returned nothing (or it would have an observed neighbour), so only clearing is at stake, and
-// clearing an obstacle needs its surface seen level (GroundModel::level) besides.
+// returned a lone point at most, so only clearing is at stake, and clearing an obstacle needs its
+// surface seen level (GroundModel::level) besides.
 std::optional<double> TerrainMapper::clearingGround(CellIndex cell) const {
   if (const std::optional<double> g = ground_.bandGround(cell)) return g;
   const float prior = ground_.prior()[cell];
