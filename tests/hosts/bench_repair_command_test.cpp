@@ -49,8 +49,9 @@ TEST(TplanBenchRepair, EveryPostIsRepairedAndEqualsTheOracle) {
 
 TEST(TplanBenchRepair, AConfigWithoutARepairerIsBadInput) {
   test::TempDir dir;
-  const auto config = dir.write("no_repairer.yaml", "include: " + test::sourceDir() +
-                                                        "/configs/default.yaml\nlocal_repairer: null\n");
+  const auto config =
+      dir.write("no_repairer.yaml",
+                "include: " + test::sourceDir() + "/configs/default.yaml\nlocal_repairer: null\n");
   const auto r = test::runCommand(tplan("bench-repair " + config.string() + " --trials 1"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bench-repair needs global_planner:, local_repairer:"));

@@ -12,22 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "expect_input_error.hpp"
 #include "tp/diagnostics.hpp"
 
 namespace tp::test {
-
-// Runs f, expects an InputError, and checks that its message contains every needle.
-template <class F>
-void expectInputError(F&& f, std::initializer_list<std::string> needles) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    for (const std::string& n : needles)
-      EXPECT_NE(what.find(n), std::string::npos) << "'" << n << "' not in: " << what;
-  }
-}
 
 inline std::string readBytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "sim_settings.hpp"
 #include "obstacle_evaluator.hpp"
+#include "sim_settings.hpp"
 #include "test_pipeline.hpp"
 #include "tp/config/pipeline_config.hpp"
 #include "tp/geometry/arc_motion.hpp"

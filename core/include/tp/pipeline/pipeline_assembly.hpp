@@ -57,8 +57,8 @@ PlannerContext plannerContext(const PipelineConfig& config, const AssembledPipel
 // `timing_ms`, if given, receives "fusion" (cost model and evaluator) and "planner_update"
 // (the plugins' onMapUpdate; also split into "global_planner_update" and "repairer_update"),
 // in ms.
-RegionChanges applyMapChanges(
-    AssembledPipeline& pipeline, std::map<std::string, double>* timing_ms = nullptr);
+RegionChanges applyMapChanges(AssembledPipeline& pipeline,
+                              std::map<std::string, double>* timing_ms = nullptr);
 
 // The rectangles of a per-layer change set, as one disjoint cover of every layer's.
 std::vector<CellRegion> distinctRegions(const RegionChanges& changed);

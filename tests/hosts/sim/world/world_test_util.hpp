@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "expect_input_error.hpp"
 #include "sim_world.hpp"
 #include "tp/config/schema_validation.hpp"
 #include "tp/diagnostics.hpp"
@@ -16,18 +17,7 @@
 
 namespace tp::sim::test {
 
-// Runs f, expects an InputError, and checks that its message contains every needle.
-template <class F>
-void expectInputError(F&& f, std::initializer_list<std::string> needles) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    for (const std::string& n : needles)
-      EXPECT_NE(what.find(n), std::string::npos) << "'" << n << "' not in: " << what;
-  }
-}
+using tp::test::expectInputError;
 
 inline std::filesystem::path paperTable() {
   return std::filesystem::path(TP_SOURCE_DIR) / "configs/soils/paper.yaml";
