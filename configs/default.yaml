@@ -39,13 +39,19 @@ primitives:                 # exact steering and the 0.5 m x 16-heading lattice 
 global_planner:             # the paper's Algorithm 1; `tplan plan configs/default.yaml` runs it
   type: vd_rrt_star
   max_iterations: 40000     # an iteration budget keeps the result bit-for-bit repeatable
+  tree_heading_fraction: 1.0  # samples head away from their nearest node: 5x the nodes per
+                              # iteration, J 134.9 vs 139.6 for 40k (docs/performance.md)
 local_repairer:             # the paper's Algorithm 2 on the same lattice
   type: vd_dstar_lite
-  horizon_m: 30             # the repair window around the vehicle
+  horizon_m: 20             # the repair window around the vehicle (> hybrid.lookahead_m)
 hybrid:
   epsilon: 0.02             # repair when the remaining path's J rises by 2% (SPEC §3 default)
   splice_ahead_m: 1.0       # detours leave the committed path at the first lattice state 1 m ahead
-  repair_time_s: 0.05
+  lookahead_m: 15.0         # blockages and cost rises farther along the path wait till they come closer
+  repair_time_s: 1.0        # a repair may go on over ticks for this long in all, then re-seed
+  repair_slice_iterations: 384   # each tick's share of a repair (~4 ms); iterations keep runs repeatable
+  repair_slice_s: 0.05      # ... and the clock only as a fail-safe, so that a loaded machine gives the same run
+  reseed_iterations: 15000  # a re-seed while driving: VD-RRT* for ~1 s instead of the seed's 40k
   reseed_time_s: 30.0       # generous: VD-RRT*'s iteration budget ends a re-seed, not the clock
 prior:                      # what the planner knows at the start
   resolution_m: 2.0         # a 2 m survey DEM and soil map

@@ -474,8 +474,8 @@ void TerrainMapper::report(const char* layer, CellSet& cells, std::int64_t& coun
                            std::vector<MapChange>& changes) {
   count = std::int64_t(cells.size());
   if (cells.empty()) return;
-  belief_.markDirty(layer, cells.bounds());
   const int tile = params_.region_tile_cells;
+  const std::size_t first = changes.size();
   if (tile == 0) {
     changes.push_back({layer, cells.bounds()});
   } else {
@@ -486,6 +486,7 @@ void TerrainMapper::report(const char* layer, CellSet& cells, std::int64_t& coun
     }
     for (const auto& [key, region] : tiles) changes.push_back({layer, region});
   }
+  for (std::size_t i = first; i < changes.size(); ++i) belief_.markDirty(layer, changes[i].region);
   cells.clear();
 }
 

@@ -6,6 +6,7 @@
 #include "prior_map.hpp"
 #include "sim_random.hpp"
 #include "terrain_mapper.hpp"
+#include "tp/map/region_set.hpp"
 #include "tp/motion/state_lattice.hpp"
 #include "tp/pipeline/hybrid_pipeline.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
@@ -80,7 +81,8 @@ class Simulation::Trial {
 
   RunResult run(const ProgressFn& progress) {
     const auto t0 = SteadyClock::now();
-    sense(0.0);  // the vehicle looks around before it plans
+    // The vehicle looks around before it plans; the clock starts when it sets off.
+    for (int k = 0; k < s_.simulation.initial_scans; ++k) sense(0.0);
     if (!pending_.empty()) {
       for (const MapChange& c : takePending()) pipeline_.map->markDirty(c.layer, c.region);
       applyMapChanges(pipeline_);
@@ -157,12 +159,12 @@ class Simulation::Trial {
     return seen;
   }
 
-  void addPending(const MapChange& c) { pending_[c.layer] = pending_[c.layer].united(c.region); }
+  void addPending(const MapChange& c) { pending_[c.layer].add(c.region); }
 
   std::vector<MapChange> takePending() {
     std::vector<MapChange> out;
-    for (const auto& [layer, region] : pending_)
-      if (!region.empty()) out.push_back({layer, region});
+    for (const auto& [layer, regions] : pending_)
+      for (const CellRegion& region : regions.regions()) out.push_back({layer, region});
     pending_.clear();
     return out;
   }
@@ -284,7 +286,7 @@ class Simulation::Trial {
   VehicleState state_;
   // What the mapping changed since the last delivery, per layer. The mapping writes the belief
   // at once (and marks it dirty); the costs catch up at the delivery.
-  std::map<std::string, CellRegion> pending_;
+  RegionChanges pending_;  // mapped since the last delivery
   inline static const std::vector<MapChange> kNoChanges;
   std::optional<double> driven_cost_ = 0.0;
   double lidar_ms_ = 0, mapping_ms_ = 0;

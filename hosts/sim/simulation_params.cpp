@@ -21,6 +21,9 @@ const ParamSchema& SimulationParams::schema() {
                   "+ 10 m"),
       numberParam("progress_every_s", d.progress_every_s, "s", 0.0, 1e6,
                   "print a progress line every this many simulated seconds; 0 = never"),
+      integerParam("initial_scans", d.initial_scans, 1, 1000,
+                   "LiDAR revolutions the vehicle maps standing still before the first plan (a "
+                   "robot lets its map settle before it sets off)"),
   };
   return s;
 }
@@ -35,6 +38,7 @@ SimulationParams SimulationParams::fromParams(const ParamValues& v) {
   p.oracle = v.boolean("oracle");
   p.oracle_slack = v.number("oracle_slack");
   p.progress_every_s = v.number("progress_every_s");
+  p.initial_scans = int(v.integer("initial_scans"));
   return p;
 }
 

@@ -17,6 +17,7 @@ struct SimulationParams {
   bool oracle = true;             // run the feasibility oracle on the true map
   double oracle_slack = 1.5;      // oracle region: start-to-goal ellipse of this distance ratio
   double progress_every_s = 0.0;  // a progress line every this many sim seconds; 0: none
+  int initial_scans = 10;         // LiDAR revolutions the vehicle takes standing, before it plans
 
   static const ParamSchema& schema();
   static SimulationParams fromParams(const ParamValues& v);

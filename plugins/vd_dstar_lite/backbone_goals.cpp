@@ -46,14 +46,19 @@ void BackboneGoals::price(Piece& piece) const {
       segs.push_back({type, a.curvature, len});
   }
   piece.cells = cells.grown(reach_ + 2);
-  piece.cost = motion.segments.empty() ? 0.0 : evaluator_->evaluate(motion).cost;
+  const double cost = motion.segments.empty() ? 0.0 : evaluator_->evaluate(motion).cost;
+  piece.blocked = !(cost < INFINITY);
+  piece.cost = piece.blocked ? kBlockedPiece : cost;
 }
 
 void BackboneGoals::sumCostToGo() {
   double sum = 0.0;
+  std::size_t blocked_at = kNone;
   for (std::size_t k = nodes_.size(); k-- > 0;) {
     sum += pieces_[k].cost;
+    if (pieces_[k].blocked) blocked_at = pieces_[k].first;
     nodes_[k].cost_to_go = sum;
+    nodes_[k].blocked_at = blocked_at;
   }
 }
 

@@ -11,15 +11,22 @@ namespace tp::dstar {
 // may rejoin it, each a goal of the search) and the backbone's cost-to-go from each of them.
 // The cost-to-go is priced by the edge evaluator on the backbone itself: the samples between two
 // rejoin nodes become one primitive (one constant-curvature segment per sample step, as the
-// samples record it), so it is the same J(e) a lattice edge gets, and it is +inf as soon as any
-// later piece is inadmissible. That is what puts the rejoin "beyond the changed region": a node
-// before a new obstacle has no finite cost-to-go.
+// samples record it), so it is the same J(e) a lattice edge gets. An inadmissible piece costs
+// kBlockedPiece instead, and each node knows where the first blockage after it is: the repair
+// makes a node before a blockage inside its window no goal (that is what puts the rejoin
+// "beyond the changed region"), while the nodes before a blockage beyond the window stay goals,
+// ranked by their J (the hybrid repairs that blockage once it comes within its lookahead).
 class BackboneGoals {
  public:
+  static constexpr double kBlockedPiece = 1.0e7;  // > any J in a window; keeps ~1e-9 m of J
+  static constexpr std::size_t kNone = std::size_t(-1);
+
   struct Node {
     std::size_t sample = 0;  // index into the backbone
     LatticeState state;
     double cost_to_go = 0.0;  // J from this sample to the end of the backbone
+    // The sample where the first blocked piece from here on starts; kNone if there is none.
+    std::size_t blocked_at = kNone;
   };
 
   BackboneGoals() = default;
@@ -39,7 +46,8 @@ class BackboneGoals {
  private:
   struct Piece {
     std::size_t first = 0, last = 0;  // sample range
-    double cost = 0.0;
+    double cost = 0.0;                // kBlockedPiece when blocked
+    bool blocked = false;
     CellRegion cells;  // what pricing it reads (samples' cells grown by the footprint)
   };
   void price(Piece& piece) const;

@@ -90,3 +90,13 @@ std::size_t LatticeSweepIndex::entries() const {
 }
 
 }  // namespace tp::dstar
+
+namespace tp::dstar {
+
+int LatticeSweepIndex::reach() const {
+  int r = 0;
+  for (const Sweep& s : sweeps_) r = std::max({r, -s.x0, -s.y0, s.x0 + s.w - 1, s.y0 + s.h - 1});
+  return r;
+}
+
+}  // namespace tp::dstar

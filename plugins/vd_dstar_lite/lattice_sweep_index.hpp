@@ -30,6 +30,8 @@ class LatticeSweepIndex {
   // The offsets of one primitive's sweep (tests use it to check coverage).
   bool sweeps(const LatticePrimitive& p, int dx, int dy) const;
   std::size_t entries() const;  // total cells over all primitives
+  // The farthest any sweep reaches from its start cell, in cells (Chebyshev).
+  int reach() const;
 
  private:
   struct Sweep {

@@ -18,6 +18,9 @@ ParamSchema VdDStarLite::schema() {
                   "radius of the search window around the vehicle; rejoins lie inside it"),
       numberParam("sample_step_m", 0.05, "m", 0.005, 0.1, "spacing of the detour's samples"),
       integerParam("max_expansions", 0, 0, 1e12, "expansions per repair; 0 = unlimited"),
+      numberParam("restart_fraction", 0.5, "1", 0.0, 1.0,
+                  "search afresh when the map changes met more than this fraction of the "
+                  "searched vertices (0: always afresh, 1: always incremental)"),
   };
 }
 
@@ -29,6 +32,7 @@ void VdDStarLite::configure(const PlannerContext& c) {
   horizon_ = c.params.number("horizon_m");
   sample_step_ = c.params.number("sample_step_m");
   max_expansions_ = std::uint64_t(c.params.integer("max_expansions"));
+  restart_fraction_ = c.params.number("restart_fraction");
   // The evaluator's own footprint table (same vehicle, map resolution and 32 bins).
   const FootprintTable footprint(c.vehicle.footprint_length_m, c.vehicle.footprint_width_m,
                                  c.map->geometry().resolution());
@@ -40,6 +44,7 @@ void VdDStarLite::configure(const PlannerContext& c) {
 void VdDStarLite::setBackbone(const Path& backbone, const Pose2&) {
   if (!lattice_) throw std::logic_error("vd_dstar_lite: setBackbone() before configure()");
   search_.reset();
+  pending_ = RegionSet();
   node_of_.clear();
   first_goal_ = 0;
   backbone_.emplace(backbone, *lattice_, *context_.evaluator, footprint_reach_);
@@ -67,17 +72,45 @@ void VdDStarLite::onMapUpdate(const std::vector<CellRegion>& changed) {
   costs_->refreshLayers();  // the evaluator has seen the change: layers may have been added
   const std::vector<std::size_t> moved = backbone_->update(changed);
   if (search_) {
-    const std::size_t repriced = search_->repricedEdges(), stale = search_->staleEdges();
-    search_->onCellsChanged(clipToWindow(changed), sweep_);
-    pending_edges_ += search_->repricedEdges() - repriced;
-    pending_stale_ += search_->staleEdges() - stale;
+    for (const CellRegion& r : changed) pending_.add(r);
     for (std::size_t k : moved) {
       const auto& node = backbone_->nodes()[k];
       if (k >= first_goal_ && node_of_.count(node.state) && node_of_.at(node.state) == k)
-        search_->setGoal(node.state, node.cost_to_go);
+        search_->setGoal(node.state, terminalOf(k));
     }
   }
   pending_update_ms_ += msSince(t0);
+}
+
+double VdDStarLite::touchedFraction(const std::vector<CellRegion>& changed) const {
+  // A vertex is touched when an edge leaving it may sweep a changed cell: its start cell lies
+  // within the sweeps' reach of a changed region.
+  const dstar::LatticeSearchGraph& graph = search_->graph();
+  if (graph.vertexCount() == 0) return 0.0;
+  const GridGeometry& g = context_.map->geometry();
+  const double r = lattice_->resolution();
+  std::vector<CellRegion> near;
+  for (const CellRegion& region : changed) near.push_back(region.grown(sweep_.reach()));
+  std::size_t touched = 0;
+  for (std::size_t v = 0; v < graph.vertexCount(); ++v) {
+    const LatticeState& s = graph.state(dstar::LatticeSearchGraph::Vertex(v));
+    const CellIndex c = g.cellAtUnchecked(Eigen::Vector2d(s.ix * r, s.iy * r));
+    touched += std::any_of(near.begin(), near.end(),
+                           [&](const CellRegion& region) { return region.contains(c); });
+  }
+  return double(touched) / double(graph.vertexCount());
+}
+
+bool VdDStarLite::foldChanges() {
+  const std::vector<CellRegion> changed = clipToWindow(pending_.regions());
+  pending_ = RegionSet();
+  if (changed.empty()) return true;
+  if (touchedFraction(changed) > restart_fraction_) return false;
+  const std::size_t repriced = search_->repricedEdges(), stale = search_->staleEdges();
+  search_->onCellsChanged(changed, sweep_);
+  pending_edges_ += search_->repricedEdges() - repriced;
+  pending_stale_ += search_->staleEdges() - stale;
+  return true;
 }
 
 std::optional<PlanStatus> VdDStarLite::checkVehicle(const Pose2& vehicle) const {
@@ -117,7 +150,7 @@ void VdDStarLite::startSearch(const LatticeState& start, std::size_t first_goal)
     auto [it, added] = node_of_.emplace(nodes[k].state, k);
     if (!added && nodes[k].cost_to_go <= nodes[it->second].cost_to_go) it->second = k;
   }
-  for (const auto& [state, k] : node_of_) search_->setGoal(state, nodes[k].cost_to_go);
+  for (const auto& [state, k] : node_of_) search_->setGoal(state, terminalOf(k));
 }
 
 void VdDStarLite::retireGoals(std::size_t first_goal) {
@@ -129,6 +162,18 @@ void VdDStarLite::retireGoals(std::size_t first_goal) {
       node_of_.erase(it);
     }
   first_goal_ = std::max(first_goal_, first_goal);
+}
+
+// A node before a blockage inside the window is no goal: the detour has to pass the blockage.
+// Before one beyond the window it is (its cost-to-go carries kBlockedPiece, the same for all
+// nodes before it, so they rank by J).
+double VdDStarLite::terminalOf(std::size_t k) const {
+  const dstar::BackboneGoals::Node& n = backbone_->nodes()[k];
+  if (n.blocked_at != dstar::BackboneGoals::kNone) {
+    const Pose2& p = backbone_->path()[n.blocked_at].pose;
+    if (search_->graph().window().contains(p.x, p.y)) return INFINITY;
+  }
+  return n.cost_to_go;
 }
 
 Path VdDStarLite::detourPath(const dstar::LatticeRoute& route) const {
@@ -154,7 +199,9 @@ RepairResult VdDStarLite::repair(const RepairRequest& request) {
   }
   const LatticeState start = lattice_->nearestState(request.vehicle);
   const std::size_t first_goal = backbone_->nodeAhead(request.vehicle);
-  const bool restart = needsNewSearch(start);
+  const auto t_fold = Clock::now();
+  const bool restart = needsNewSearch(start) || !foldChanges();
+  const double fold_ms = msSince(t_fold);
   if (restart) {
     startSearch(start, first_goal);
   } else {
@@ -175,6 +222,7 @@ RepairResult VdDStarLite::repair(const RepairRequest& request) {
   result.stats["updated_edges"] = double(pending_edges_);
   result.stats["stale_edges"] = double(pending_stale_);
   result.stats["update_ms"] = pending_update_ms_;
+  result.stats["fold_ms"] = fold_ms;  // part of "ms": the changes folded in by this repair
   result.stats["edge_evaluations"] = double(search_->graph().evaluations() - v0);
   // Of those, priced by the evaluator itself (no stencil, near obstacles or the border).
   result.stats["evaluator_evaluations"] = double(costs_->fallbackEvaluations() - f0);

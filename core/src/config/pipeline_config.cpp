@@ -264,8 +264,21 @@ const ParamSchema& hybridSchema() {
       numberParam("splice_ahead_m", 1.0, "m", 0.0, 100.0,
                   "a detour leaves the committed path at the first lattice state this far ahead "
                   "of the vehicle"),
-      numberParam("repair_time_s", 0.05, "s", 1e-4, 60.0, "time budget of one local repair"),
+      numberParam("repair_time_s", 1.0, "s", 1e-4, 60.0,
+                  "wall time one local repair may take over all its ticks before a re-seed"),
+      numberParam("repair_slice_s", 0.004, "s", 1e-5, 60.0,
+                  "one tick's share of a repair; the rest goes on in the next ticks"),
+      integerParam("repair_slice_iterations", 0, 0, 1e12,
+                   "one tick's share in the repairer's iterations (expansions); 0 = time only. "
+                   "Set it for bit-for-bit repeatable runs"),
+      numberParam("brake_distance_m", 3.0, "m", 0.0, 1.0e4,
+                  "a blockage closer than this is repaired within one tick"),
+      integerParam("reseed_iterations", 0, 0, 1e12,
+                   "iteration budget of a re-seed; 0 = the planner's own"),
       numberParam("reseed_time_s", 2.0, "s", 1e-3, 600.0, "time budget of a global re-seed"),
+      numberParam("lookahead_m", 15.0, "m", 0.5, 1.0e4,
+                  "triggers look this far along the committed path; keep it below the "
+                  "repairer's horizon so that a detour can rejoin behind what it avoids"),
   };
   return s;
 }

@@ -9,24 +9,55 @@ namespace {
 
 bool overlap(const CellRegion& a, const CellRegion& b) { return !a.intersected(b).empty(); }
 
+// Appends p minus e as at most four disjoint rectangles: the strips below and above e, then
+// those left and right of it within e's rows.
+void subtract(const CellRegion& p, const CellRegion& e, std::vector<CellRegion>& out) {
+  const CellRegion c = p.intersected(e);
+  if (c.empty()) {
+    out.push_back(p);
+    return;
+  }
+  const CellRegion strips[] = {{p.ix0, p.iy0, p.ix1, c.iy0},
+                               {p.ix0, c.iy1, p.ix1, p.iy1},
+                               {p.ix0, c.iy0, c.ix0, c.iy1},
+                               {c.ix1, c.iy0, p.ix1, c.iy1}};
+  for (const CellRegion& s : strips)
+    if (!s.empty()) out.push_back(s);
+}
+
 }  // namespace
 
 void RegionSet::add(const CellRegion& r) {
   if (r.empty()) return;
+  // An overlapping rectangle whose union with r covers few cells more than both is merged
+  // (two views of one scan: one pass over their box is cheaper than the pieces); the others
+  // keep r's uncovered part as pieces (neighbouring tiles, which a union would chain into one
+  // box the size of the scan).
   CellRegion merged = r;
-  // A merge can make the grown rectangle overlap others: repeat until none does.
   for (bool again = true; again;) {
     again = false;
-    for (std::size_t i = 0; i < rects_.size(); ++i)
-      if (overlap(rects_[i], merged)) {
-        merged = merged.united(rects_[i]);
-        rects_.erase(rects_.begin() + std::ptrdiff_t(i));
-        again = true;
-        break;
-      }
+    for (std::size_t i = 0; i < rects_.size(); ++i) {
+      const CellRegion& e = rects_[i];
+      const std::int64_t common = merged.intersected(e).cellCount();
+      if (common == 0) continue;
+      const std::int64_t exact = merged.cellCount() + e.cellCount() - common;
+      const CellRegion u = merged.united(e);
+      if (double(u.cellCount()) > kMergeSlack * double(exact)) continue;
+      merged = u;
+      rects_.erase(rects_.begin() + std::ptrdiff_t(i));
+      again = true;
+      break;
+    }
   }
-  rects_.push_back(merged);
-  if (rects_.size() > kMaxRegions) mergeCheapestPair();
+  std::vector<CellRegion> pieces{merged}, rest;
+  for (const CellRegion& e : rects_) {
+    rest.clear();
+    for (const CellRegion& p : pieces) subtract(p, e, rest);
+    pieces.swap(rest);
+    if (pieces.empty()) return;
+  }
+  rects_.insert(rects_.end(), pieces.begin(), pieces.end());
+  while (rects_.size() > kMaxRegions) mergeCheapestPair();
 }
 
 void RegionSet::add(const RegionSet& o) {
@@ -42,10 +73,22 @@ void RegionSet::mergeCheapestPair() {
           rects_[i].united(rects_[j]).cellCount() - rects_[i].cellCount() - rects_[j].cellCount();
       if (growth < best) best = growth, bi = i, bj = j;
     }
-  const CellRegion u = rects_[bi].united(rects_[bj]);
+  // The union swallows every rectangle it overlaps (and what the grown union then overlaps), so
+  // the count drops by at least one and the rectangles stay disjoint.
+  CellRegion u = rects_[bi].united(rects_[bj]);
   rects_.erase(rects_.begin() + std::ptrdiff_t(bj));
   rects_.erase(rects_.begin() + std::ptrdiff_t(bi));
-  add(u);  // the union may now overlap others
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t i = 0; i < rects_.size(); ++i)
+      if (overlap(rects_[i], u)) {
+        u = u.united(rects_[i]);
+        rects_.erase(rects_.begin() + std::ptrdiff_t(i));
+        again = true;
+        break;
+      }
+  }
+  rects_.push_back(u);
 }
 
 CellRegion RegionSet::bounds() const {

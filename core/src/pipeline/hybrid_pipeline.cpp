@@ -32,8 +32,17 @@ void append(Path& head, const Path& tail, std::size_t from) {
 }  // namespace
 
 HybridParams HybridParams::from(const ParamValues& v) {
-  return {v.number("epsilon"), v.number("splice_ahead_m"), v.number("repair_time_s"),
-          v.number("reseed_time_s")};
+  HybridParams p;
+  p.epsilon = v.number("epsilon");
+  p.splice_ahead_m = v.number("splice_ahead_m");
+  p.repair_time_s = v.number("repair_time_s");
+  p.reseed_time_s = v.number("reseed_time_s");
+  p.lookahead_m = v.number("lookahead_m");
+  p.repair_slice_s = v.number("repair_slice_s");
+  p.repair_slice_iterations = std::uint64_t(v.integer("repair_slice_iterations"));
+  p.brake_distance_m = v.number("brake_distance_m");
+  p.reseed_iterations = std::uint64_t(v.integer("reseed_iterations"));
+  return p;
 }
 
 const char* toString(HybridAction a) {
@@ -42,6 +51,8 @@ const char* toString(HybridAction a) {
       return "none";
     case HybridAction::seeded:
       return "seeded";
+    case HybridAction::repairing:
+      return "repairing";
     case HybridAction::repaired:
       return "repaired";
     case HybridAction::reseeded:
@@ -63,7 +74,7 @@ TickResult HybridPipeline::start(const Pose2& vehicle, const Pose2& goal) {
   TickResult r;
   goal_ = goal;
   stopped_ = false;
-  if (reseed(vehicle, r)) r.action = HybridAction::seeded;
+  if (reseed(vehicle, r, /*first=*/true)) r.action = HybridAction::seeded;
   const auto prime = r.timing_ms.find("prime");
   r.timing_ms["seed"] = msSince(t0) - (prime == r.timing_ms.end() ? 0.0 : prime->second);
   r.timing_ms["total"] = msSince(t0);
@@ -92,12 +103,17 @@ TickResult HybridPipeline::tick(double, const Pose2& vehicle,
   }
   if (!stopped_) {
     advance(vehicle);
-    if (!changed.empty()) {
-      const auto t1 = Clock::now();
-      r.trigger = checkAhead(changed);
-      r.timing_ms["trigger"] = msSince(t1);
+    const auto t1 = Clock::now();
+    if (!changed.empty()) recheck(changed);
+    // Every tick, not only on a change: a piece blocked beyond the lookahead comes into it as
+    // the vehicle drives on.
+    r.trigger = triggerAhead();
+    if (!changed.empty()) r.timing_ms["trigger"] = msSince(t1);
+    if (!r.trigger.empty()) {
+      repairOrReseed(vehicle, r);
+    } else {
+      repair_spent_ms_ = -1.0;  // what a repair was going on for has gone
     }
-    if (!r.trigger.empty()) repairOrReseed(vehicle, r);
   }
   r.timing_ms["total"] = msSince(t0);
   return r;
@@ -113,7 +129,7 @@ void HybridPipeline::commit(Path path) {
            committed_[to].reverse == committed_[from].reverse &&
            committed_[to + 1].s - committed_[from].s <= kPieceLength)
       ++to;
-    pieces_.push_back({from, to, primitiveAlong(committed_, from, to), 0.0, 0.0, {}});
+    pieces_.push_back({from, to, primitiveAlong(committed_, from, to), 0.0, 0.0, {}, {}});
     from = to;
   }
   reprice(0, pieces_.size());
@@ -129,7 +145,9 @@ void HybridPipeline::reprice(std::size_t first, std::size_t last) {
                     1;
   for (std::size_t i = first; i < last; ++i) {
     Piece& piece = pieces_[i];
-    piece.cost = p_->evaluator->evaluate(piece.motion).cost;
+    const EdgeEvaluation e = p_->evaluator->evaluate(piece.motion);
+    piece.cost = e.admissible ? e.cost : INFINITY;
+    piece.blocked = e.admissible ? "" : e.reason;
     CellRegion box;
     for (std::size_t k = piece.from; k <= piece.to; ++k)
       if (auto c = g.cellAt(committed_[k].pose.position())) box = box.united(CellRegion::cell(*c));
@@ -142,21 +160,41 @@ void HybridPipeline::advance(const Pose2& vehicle, double window_m) {
   progress_ = nearestSample(committed_, vehicle, progress_, window_m);
 }
 
-std::string HybridPipeline::checkAhead(const std::vector<CellRegion>& changed) {
-  double now = 0.0, then = 0.0;
-  for (std::size_t i = 0; i < pieces_.size(); ++i) {
-    Piece& piece = pieces_[i];
+void HybridPipeline::recheck(const std::vector<CellRegion>& changed) {
+  for (Piece& piece : pieces_) {
     if (piece.to <= progress_) continue;
     const bool touched = std::any_of(changed.begin(), changed.end(), [&](const CellRegion& c) {
       return !c.intersected(piece.cells).empty();
     });
-    if (touched) {
-      // The piece the vehicle is on is checked from the vehicle on.
-      const std::size_t from = std::max(piece.from, progress_);
-      const EdgeEvaluation e = p_->evaluator->evaluate(primitiveAlong(committed_, from, piece.to));
-      if (!e.admissible) return "lethal: " + e.reason;
-      if (from == piece.from) piece.cost = e.cost;
-    }
+    if (!touched) continue;
+    // The piece the vehicle is on is checked from the vehicle on.
+    const std::size_t from = std::max(piece.from, progress_);
+    const EdgeEvaluation e = p_->evaluator->evaluate(primitiveAlong(committed_, from, piece.to));
+    piece.blocked = e.admissible ? "" : e.reason;
+    if (!e.admissible)
+      piece.cost = INFINITY;
+    else if (from == piece.from)
+      piece.cost = e.cost;
+    else if (!(piece.cost < INFINITY))  // cleared under the vehicle: the rest is what is known
+      piece.cost = piece.committed_cost < INFINITY ? piece.committed_cost : e.cost;
+  }
+}
+
+bool HybridPipeline::withinLookahead(const Piece& piece) const {
+  return committed_[piece.from].s - committed_[progress_].s <= params_.lookahead_m;
+}
+
+// Beyond the lookahead the map is the sparse far field of the sensor, and a detour could not
+// rejoin behind a blockage there inside the repairer's horizon: those pieces wait until the
+// vehicle comes closer. The cost trigger compares the pieces ahead with their J at commit time;
+// a blocked piece is the lethal trigger's.
+std::string HybridPipeline::triggerAhead() const {
+  double now = 0.0, then = 0.0;
+  for (const Piece& piece : pieces_) {
+    if (piece.to <= progress_) continue;
+    if (!withinLookahead(piece)) break;
+    if (!piece.blocked.empty()) return "lethal: " + piece.blocked;
+    if (!(piece.committed_cost < INFINITY)) continue;
     now += piece.cost;
     then += piece.committed_cost;
   }
@@ -169,29 +207,60 @@ std::size_t HybridPipeline::spliceIndex() const {
                             params_.splice_ahead_m);
 }
 
+bool HybridPipeline::blockedWithin(double distance_m) const {
+  for (const Piece& piece : pieces_) {
+    if (piece.to <= progress_) continue;
+    if (committed_[piece.from].s - committed_[progress_].s > distance_m) break;
+    if (!piece.blocked.empty()) return true;
+  }
+  return false;
+}
+
+// A repair gets one tick's share of time (and iterations) and goes on over the next ticks,
+// while the vehicle drives the committed path, until it finishes or has used repair_time_s;
+// a blockage within the brake distance gets all the time that is left at once.
 void HybridPipeline::repairOrReseed(const Pose2& vehicle, TickResult& r) {
   const auto t0 = Clock::now();
-  r.repair_failure = tryRepair(r);
+  const double spent_s = std::max(0.0, repair_spent_ms_) * 1e-3;
+  const double left_s = std::max(0.0, params_.repair_time_s - spent_s);
+  const bool urgent = blockedWithin(params_.brake_distance_m);
+  const PlanBudget budget =
+      urgent ? PlanBudget(left_s)
+             : PlanBudget(std::min(params_.repair_slice_s, left_s),
+                          params_.repair_slice_iterations ? params_.repair_slice_iterations
+                                                          : PlanBudget().maxIterations());
+  bool unfinished = false;
+  r.repair_failure = tryRepair(budget, r, unfinished);
   r.timing_ms["repair"] = msSince(t0);
   if (r.repair_failure.empty()) {
+    repair_spent_ms_ = -1.0;
     r.action = HybridAction::repaired;
     r.path_changed = true;
     return;
   }
+  if (unfinished) {
+    repair_spent_ms_ = std::max(0.0, repair_spent_ms_) + r.timing_ms["repair"];
+    if (!urgent && repair_spent_ms_ < 1e3 * params_.repair_time_s) {
+      r.repair_failure.clear();
+      r.action = HybridAction::repairing;
+      return;
+    }
+  }
+  repair_spent_ms_ = -1.0;
   const auto t1 = Clock::now();
-  if (reseed(vehicle, r)) r.action = HybridAction::reseeded;
+  if (reseed(vehicle, r, /*first=*/false)) r.action = HybridAction::reseeded;
   r.timing_ms["reseed"] = msSince(t1);
 }
 
-// Splices a detour in, or says why not.
-std::string HybridPipeline::tryRepair(TickResult& r) {
+// Splices a detour in, or says why not (`unfinished`: the repair ran out of its budget).
+std::string HybridPipeline::tryRepair(const PlanBudget& budget, TickResult& r, bool& unfinished) {
   const std::size_t k = spliceIndex();
   if (k >= committed_.size()) return "no lattice state to leave the committed path from";
   if (!p_->evaluator->evaluate(primitiveAlong(committed_, progress_, k)).admissible)
     return "the committed path is blocked before the detour could leave it";
-  const RepairResult repair =
-      p_->local_repairer->repair({committed_[k].pose, PlanBudget(params_.repair_time_s)});
+  const RepairResult repair = p_->local_repairer->repair({committed_[k].pose, budget});
   for (const auto& [key, value] : repair.stats) r.stats[key] = value;
+  unfinished = repair.status.outcome == PlanOutcome::timed_out;
   if (!repair.status.ok())
     return std::string(toString(repair.status.outcome)) + ": " + repair.status.message;
   if (repair.detour.empty() || repair.rejoin_index >= backbone_.size() ||
@@ -206,14 +275,21 @@ std::string HybridPipeline::tryRepair(TickResult& r) {
   append(spliced, repair.detour, 0);
   append(spliced, backbone_, repair.rejoin_index);
   commit(std::move(spliced));
+  // A repairer may rejoin before a blockage it cannot get around inside its horizon; that is
+  // no repair when the blockage lies within the lookahead.
+  const std::string still = triggerAhead();
+  if (still.rfind("lethal", 0) == 0) return "the repaired path is still blocked ahead: " + still;
   return "";
 }
 
-bool HybridPipeline::reseed(const Pose2& from, TickResult& r) {
+bool HybridPipeline::reseed(const Pose2& from, TickResult& r, bool first) {
   PlanRequest request;
   request.start = from;
   request.goal = goal_;
-  request.budget = PlanBudget(params_.reseed_time_s);
+  // The first seed gets the planner's own budget; a re-seed while driving may get less.
+  request.budget = params_.reseed_iterations && !first
+                       ? PlanBudget(params_.reseed_time_s, params_.reseed_iterations)
+                       : PlanBudget(params_.reseed_time_s);
   PlanResult plan = p_->global_planner->plan(request);
   if (!plan.status.ok()) {
     stop({plan.status.outcome, "no repair and no global path: " + plan.status.message}, r);
@@ -225,6 +301,7 @@ bool HybridPipeline::reseed(const Pose2& from, TickResult& r) {
 // Every path is re-checked before it is driven (SPEC §5). The repairer then runs its first
 // search from just ahead of the vehicle, so that the first repair is already incremental.
 bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r) {
+  repair_spent_ms_ = -1.0;
   if (backbone.size() < 2 ||
       !p_->evaluator->evaluate(primitiveAlong(backbone, 0, backbone.size() - 1)).admissible) {
     stop({PlanOutcome::no_path, "the backbone is not drivable (the edge evaluator rejects it)"}, r);
@@ -238,7 +315,7 @@ bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r) {
   const auto t0 = Clock::now();
   const std::size_t k = spliceIndex();
   if (k < committed_.size())
-    p_->local_repairer->repair({committed_[k].pose, PlanBudget(params_.repair_time_s * 20)});
+    p_->local_repairer->repair({committed_[k].pose, PlanBudget(params_.repair_time_s)});
   r.timing_ms["prime"] = msSince(t0);
   return true;
 }

@@ -68,7 +68,14 @@ const Pose2 kStart{3, 12, 0}, kGoal{37, 12, 0};
 
 // The defaults, with budgets no test machine can run out of (the sanitizer build is ten times
 // slower): what happens must not depend on the machine's speed.
-const HybridParams kParams{0.02, 1.0, 60.0, 60.0};
+// Budgets large enough that every repair finishes within its tick (tests of the slicing set
+// their own).
+HybridParams wholeRepairs() {
+  HybridParams p;
+  p.repair_time_s = p.reseed_time_s = p.repair_slice_s = 60.0;
+  return p;
+}
+const HybridParams kParams = wholeRepairs();
 
 // The committed path, independently of the pipeline: consecutive samples are joined by the arc
 // of the sample's curvature (|kappa| <= 1/R_min), also across the splice points, and the
@@ -128,6 +135,41 @@ TEST(HybridPipeline, APostOnThePathIsRepairedAroundAndTheDetourRejoinsTheBackbon
   EXPECT_EQ(h.tick(0.02, kStart, {}).action, HybridAction::none);
 }
 
+// A repair that does not fit in one tick's share goes on over the next ticks (the vehicle
+// driving on meanwhile) and ends with the detour a whole repair finds.
+TEST(HybridPipeline, ARepairSlicedOverTicksEndsWithTheDetourOfAWholeRepair) {
+  Path whole;
+  {
+    World w(config());
+    HybridPipeline h(w.p, kParams);
+    ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+    const PathSample& ahead = at(h.committed(), 10.0);
+    ASSERT_EQ(h.tick(0.01, kStart, {w.post(ahead.pose.x, ahead.pose.y, 0.05)}).action,
+              HybridAction::repaired);
+    whole = h.committed();
+  }
+  World w(config());
+  HybridParams sliced = kParams;
+  sliced.repair_slice_iterations = 64;  // the repairer polls its budget every 64 expansions
+  HybridPipeline h(w.p, sliced);
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  const PathSample& ahead = at(h.committed(), 10.0);
+  TickResult r = h.tick(0.01, kStart, {w.post(ahead.pose.x, ahead.pose.y, 0.05)});
+  int ticks = 1;
+  for (; r.action == HybridAction::repairing && ticks < 1000; ++ticks) {
+    EXPECT_FALSE(r.path_changed);
+    EXPECT_TRUE(r.repair_failure.empty());
+    r = h.tick(0.01 * (ticks + 1), kStart, {});
+  }
+  ASSERT_EQ(r.action, HybridAction::repaired) << r.repair_failure;
+  EXPECT_GT(ticks, 2);
+  ASSERT_EQ(h.committed().size(), whole.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    ASSERT_EQ(h.committed()[i].pose.x, whole[i].pose.x) << i;
+    ASSERT_EQ(h.committed()[i].pose.y, whole[i].pose.y) << i;
+  }
+}
+
 TEST(HybridPipeline, TwoSuccessiveObstaclesAreRepairedOneAfterTheOther) {
   World w(config());
   HybridPipeline h(w.p, kParams);
@@ -162,14 +204,24 @@ TEST(HybridPipeline, AWallBeyondTheRepairHorizonForcesAGlobalReseed) {
   const TickResult r = h.tick(0.01, kStart, {w.fill(layers::kOccupancy, [](double x, double y) {
                                 return std::abs(x - 20.0) < 0.15 && y < 20.0 ? 1.0f : NAN;
                               })});
-  ASSERT_EQ(r.action, HybridAction::reseeded) << r.status.message;
+  // Beyond the 15 m lookahead it waits; once the vehicle has come within it, the trigger fires
+  // without a new change.
+  ASSERT_EQ(r.action, HybridAction::none) << r.trigger;
+  Pose2 closer;
+  for (const PathSample& q : h.committed())
+    if (q.pose.x < 8.0) closer = q.pose;
+  const TickResult r2 = h.tick(0.02, closer, {});
+  ASSERT_EQ(r2.action, HybridAction::reseeded) << r2.status.message;
+  EXPECT_THAT(r2.trigger, HasSubstr("lethal"));
   expectDrivable(w.p, h.committed());
   EXPECT_GT(at(h.committed(), 1e9).pose.x, 36.0);  // still reaches the goal
 }
 
 TEST(HybridPipeline, AClosedBoxAroundTheGoalStopsTheVehicleWithTheReason) {
   World w(config());
-  HybridPipeline h(w.p, kParams);
+  HybridParams whole_path = kParams;
+  whole_path.lookahead_m = 1e3;  // the box is 30 m ahead
+  HybridPipeline h(w.p, whole_path);
   ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
   const TickResult r = h.tick(0.01, kStart, {w.fill(layers::kOccupancy, [](double x, double y) {
                                 const double d =

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "backbone_goals.hpp"
 #include "lattice_dstar_lite.hpp"
 #include "test_support.hpp"
 #include "tp/motion/primitive_sampler.hpp"
@@ -112,9 +113,12 @@ RepairRequest at(const Pose2& vehicle) {
   return r;
 }
 
+// restart_fraction 1: the search is reused whatever the change (the incremental path).
+const std::string kIncremental = ", restart_fraction: 1";
+
 TEST(VdDStarLite, DetourAroundANewObstacleIsOptimalAdmissibleAndRejoinsTheBackbone) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config());
+  AssembledPipeline p = assemble(dir, config(kIncremental));
   const Path backbone = straightBackbone(3.0, 27.0);
   ASSERT_TRUE(std::isfinite(backboneToGo(p, 3.0, 27.0))) << "the backbone must start drivable";
   p.local_repairer->setBackbone(backbone, backbone.back().pose);
@@ -150,7 +154,7 @@ TEST(VdDStarLite, DetourAroundANewObstacleIsOptimalAdmissibleAndRejoinsTheBackbo
 
 TEST(VdDStarLite, SuccessiveRepairsReuseTheSearchAndStayOptimal) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config());
+  AssembledPipeline p = assemble(dir, config(kIncremental));
   const Path backbone = straightBackbone(3.0, 27.0);
   p.local_repairer->setBackbone(backbone, backbone.back().pose);
   const Pose2 centre{6.0, 15.0, 0.0};
@@ -179,6 +183,53 @@ TEST(VdDStarLite, SuccessiveRepairsReuseTheSearchAndStayOptimal) {
   ASSERT_TRUE(r.status.ok());
   const auto o2 = oracle(p, l.nearestState(vehicle), centre, vehicle.x, 27.0);
   EXPECT_NEAR(r.stats.at("total_cost"), o2.cost, 1e-9 * o2.cost);
+}
+
+// A change under most of the searched vertices: re-pricing them would cost more than a fresh
+// search, which is then what the repair does, with the same optimum.
+TEST(VdDStarLite, AChangeUnderMostOfTheSearchRestartsItAndStaysOptimal) {
+  for (const char* fraction : {"0.0", "1.0"}) {
+    test::TempDir dir;
+    AssembledPipeline p = assemble(dir, config(std::string(", restart_fraction: ") + fraction));
+    const Path backbone = straightBackbone(3.0, 27.0);
+    p.local_repairer->setBackbone(backbone, backbone.back().pose);
+    const Pose2 vehicle{6.0, 15.0, 0.0};
+    ASSERT_TRUE(p.local_repairer->repair(at(vehicle)).status.ok());
+    p.local_repairer->onMapUpdate(addObstacle(p, 9.85, 14.85, 10.15, 15.15));
+    const RepairResult r = p.local_repairer->repair(at(vehicle));
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_EQ(r.stats.at("restarted"), fraction[0] == '0' ? 1.0 : 0.0) << fraction;
+    const StateLattice& l = p.primitives->lattice();
+    const auto o = oracle(p, l.nearestState(vehicle), vehicle, vehicle.x, 27.0);
+    ASSERT_TRUE(o.found());
+    EXPECT_NEAR(r.stats.at("total_cost"), o.cost, 1e-9 * o.cost) << fraction;
+  }
+}
+
+// A blockage of the backbone beyond the window cannot be passed inside it: the repair still
+// rejoins (before it, at the least J), and leaves the blockage to a later repair.
+TEST(VdDStarLite, ABlockageBeyondTheWindowLeavesTheNodesBeforeItAsGoals) {
+  test::TempDir dir;
+  AssembledPipeline p = assemble(dir, config());
+  const Path backbone = straightBackbone(3.0, 27.0);
+  p.local_repairer->setBackbone(backbone, backbone.back().pose);
+  p.local_repairer->onMapUpdate(addObstacle(p, 9.85, 14.85, 10.15, 15.15));   // 4 m ahead
+  p.local_repairer->onMapUpdate(addObstacle(p, 21.85, 14.85, 22.15, 15.15));  // 16 m ahead
+  const Pose2 vehicle{6.0, 15.0, 0.0};
+  const RepairResult r = p.local_repairer->repair(at(vehicle));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double x = backbone[r.rejoin_index].pose.x;
+  EXPECT_GT(x, 10.15);  // behind the post inside the window
+  EXPECT_LT(x, 21.85);  // before the one beyond it
+  EXPECT_NEAR(recheck(p, r.detour), r.cost, 1e-9 * r.cost);
+  // The same detour as when the far post is not there: the ranking of the rejoins is by J.
+  addObstacle(p, 21.85, 14.85, 22.15, 15.15, 0.0f);
+  const StateLattice& l = p.primitives->lattice();
+  const auto o = oracle(p, l.nearestState(vehicle), vehicle, vehicle.x, 27.0);
+  ASSERT_TRUE(o.found());
+  const double x_oracle = o.states.back().ix * l.resolution();
+  EXPECT_NEAR(x, x_oracle, 1e-9);
+  EXPECT_NEAR(r.cost, o.cost - backboneToGo(p, x_oracle, 27.0), 1e-6 * o.cost);
 }
 
 TEST(VdDStarLite, TypedOutcomes) {

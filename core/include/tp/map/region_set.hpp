@@ -12,11 +12,14 @@ namespace tp {
 // The cells that changed, as a few rectangles. A moving LiDAR changes thin arcs up to 30 m away
 // whose single bounding box holds ~30x more cells than the arcs; every consumer (cost terms, the
 // fused raster, the planners' re-pricing) works per rectangle, so a handful of tight ones is
-// that much cheaper. Overlapping rectangles are merged as they are added, so the rectangles are
-// disjoint; past kMaxRegions the two whose union grows least are merged.
+// that much cheaper. A rectangle that overlaps another is merged with it when their bounding box
+// holds at most kMergeSlack times their cells; otherwise it adds only its uncovered part (up to
+// four pieces per overlap). The rectangles are disjoint; past kMaxRegions the two whose union
+// grows least are merged (with whatever that union overlaps).
 class RegionSet {
  public:
   static constexpr std::size_t kMaxRegions = 32;
+  static constexpr double kMergeSlack = 1.25;
 
   RegionSet() = default;
   RegionSet(const CellRegion& r) { add(r); }  // NOLINT(google-explicit-constructor): one rect

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,10 +13,15 @@ namespace tp {
 
 // The `hybrid:` section of a pipeline config (hybridSchema(); SPEC §5, defaults SPEC §3).
 struct HybridParams {
-  double epsilon = 0.02;        // repair when the remaining path's J rises by this fraction
-  double splice_ahead_m = 1.0;  // a detour starts at the first lattice state this far ahead
-  double repair_time_s = 0.05;  // budget of one repair
-  double reseed_time_s = 2.0;   // budget of a global re-seed
+  double epsilon = 0.02;          // repair when the remaining path's J rises by this fraction
+  double splice_ahead_m = 1.0;    // a detour starts at the first lattice state this far ahead
+  double repair_time_s = 1.0;     // wall time a repair may take over all its ticks, then re-seed
+  double reseed_time_s = 2.0;     // budget of a global re-seed
+  double lookahead_m = 15.0;      // triggers look this far along the path (keep it < the horizon)
+  double repair_slice_s = 0.004;  // one tick's share of a repair (wall time)
+  std::uint64_t repair_slice_iterations = 0;  // ... and in the repairer's iterations (0: none)
+  double brake_distance_m = 3.0;        // a blockage closer than this is repaired within the tick
+  std::uint64_t reseed_iterations = 0;  // iteration budget of a re-seed (0: the planner's own)
   static HybridParams from(const ParamValues& values);
 };
 
@@ -25,7 +31,9 @@ struct MapChange {
   CellRegion region;
 };
 
-enum class HybridAction { none, seeded, repaired, reseeded, stopped };
+// `repairing`: a repair ran out of its tick's share and goes on next tick (the vehicle keeps
+// driving the committed path meanwhile).
+enum class HybridAction { none, seeded, repairing, repaired, reseeded, stopped };
 const char* toString(HybridAction a);
 
 struct TickResult {
@@ -69,17 +77,21 @@ class HybridPipeline {
   struct Piece {  // a stretch of the committed path with one curvature, priced
     std::size_t from, to;
     Primitive motion;
-    double cost;            // J on the current map
+    double cost;            // J on the current map (+inf: blocked)
     double committed_cost;  // J when it was committed: the baseline of the epsilon trigger
     CellRegion cells;       // what it and its footprint may touch
+    std::string blocked;    // why it is not admissible now; empty when it is
   };
   void commit(Path path);
   void reprice(std::size_t first, std::size_t last);
-  std::string checkAhead(const std::vector<CellRegion>& changed);
+  void recheck(const std::vector<CellRegion>& changed);
+  std::string triggerAhead() const;
+  bool withinLookahead(const Piece& piece) const;
   void advance(const Pose2& vehicle, double window_m = 5.0);
   void repairOrReseed(const Pose2& vehicle, TickResult& r);
-  std::string tryRepair(TickResult& r);
-  bool reseed(const Pose2& from, TickResult& r);
+  std::string tryRepair(const PlanBudget& budget, TickResult& r, bool& unfinished);
+  bool blockedWithin(double distance_m) const;
+  bool reseed(const Pose2& from, TickResult& r, bool first);
   bool adopt(Path backbone, const Pose2& vehicle, TickResult& r);
   void stop(PlanStatus why, TickResult& r);
   std::size_t spliceIndex() const;
@@ -91,6 +103,7 @@ class HybridPipeline {
   std::vector<Piece> pieces_;
   std::size_t progress_ = 0;
   bool stopped_ = false;
+  double repair_spent_ms_ = -1.0;  // >= 0 while a repair goes on over several ticks
 };
 
 }  // namespace tp
