@@ -34,7 +34,7 @@ void VdDStarLite::configure(const PlannerContext& c) {
   max_expansions_ = std::uint64_t(c.params.integer("max_expansions"));
   restart_fraction_ = c.params.number("restart_fraction");
   // The evaluator's own footprint table (same vehicle, map resolution and 32 bins).
-  const FootprintTable footprint(c.vehicle.footprint_length_m, c.vehicle.footprint_width_m,
+  const FootprintTable footprint(c.evaluator->bodyLength(), c.evaluator->bodyWidth(),
                                  c.map->geometry().resolution());
   footprint_reach_ = footprint.reach();
   sweep_ = dstar::LatticeSweepIndex(*lattice_, c.map->geometry(), footprint);

@@ -253,6 +253,9 @@ const ParamSchema& costModelSchema() {
                   "c_total assumed for a cell whose cost is unknown (NaN); >= c_high forbids it"),
       integerParam("quadrature_order", 2, 1, 8,
                    "Gauss-Legendre points per sub-interval of J(e) (exact to degree 2m-1)"),
+      numberParam("clearance_m", 0.0, "m", 0.0, 10.0,
+                  "the body the planners keep off obstacles and lethal cells is the vehicle's "
+                  "footprint grown by this on every side (the judge keeps the true one)"),
   };
   return s;
 }

@@ -13,16 +13,16 @@ EdgeEvaluator::EdgeEvaluator(const TerrainMap& map, const CostModel& model, cons
                              EdgeEvaluatorParams params)
     : map_(&map), model_(&model), params_(params), unknown_cost_(model.fusion().unknown_cost) {
   const double res = map.geometry().resolution();
-  footprint_ = FootprintTable(v.footprint_length_m, v.footprint_width_m, res);
+  body_length_ = v.footprint_length_m + 2.0 * params_.clearance_m;
+  body_width_ = v.footprint_width_m + 2.0 * params_.clearance_m;
+  footprint_ = FootprintTable(body_length_, body_width_, res);
   for (int b = 0; b < footprint_.headingBins(); ++b) {
     footprint_deltas_.emplace_back();
     for (const CellIndex& o : footprint_.bin(b))
       footprint_deltas_.back().push_back(std::ptrdiff_t(o.iy) * map.geometry().nx() + o.ix);
   }
   near_lethal_ = LethalNeighbourhood(map.geometry().nx(), map.geometry().ny(), footprint_.reach());
-  body_ = BodyCollisionChecker(v.footprint_length_m, v.footprint_width_m, map.geometry());
-  body_length_ = v.footprint_length_m;
-  body_width_ = v.footprint_width_m;
+  body_ = BodyCollisionChecker(body_length_, body_width_, map.geometry());
   auto [x, w] = gaussLegendre(params_.quadrature_order);
   for (std::size_t i = 0; i < x.size(); ++i) {
     gl_nodes_.push_back(0.5 * (x[i] + 1.0));

@@ -30,8 +30,8 @@ LatticeEdgeCosts::LatticeEdgeCosts(const StateLattice& lattice, const EdgeEvalua
                                    const Vehicle& vehicle)
     : lattice_(&lattice),
       evaluator_(&evaluator),
-      body_length_(vehicle.footprint_length_m),
-      body_width_(vehicle.footprint_width_m) {
+      body_length_(evaluator.bodyLength()),
+      body_width_(evaluator.bodyWidth()) {
   const double ratio = lattice.resolution() * evaluator.map().geometry().inverseResolution();
   if (std::round(ratio) >= 1.0 && std::abs(ratio - std::round(ratio)) < 1e-9)
     m_ = int(std::round(ratio));

@@ -139,10 +139,9 @@ void HybridPipeline::commit(Path path) {
 void HybridPipeline::reprice(std::size_t first, std::size_t last) {
   const GridGeometry& g = p_->map->geometry();
   // The body reaches this far from the path (half its diagonal), plus a cell for rounding.
-  const Vehicle& v = p_->vehicle;
-  const int reach = int(std::ceil(0.5 * std::hypot(v.footprint_length_m, v.footprint_width_m) *
-                                  g.inverseResolution())) +
-                    1;
+  const EdgeEvaluator& ev = *p_->evaluator;
+  const int reach =
+      int(std::ceil(0.5 * std::hypot(ev.bodyLength(), ev.bodyWidth()) * g.inverseResolution())) + 1;
   for (std::size_t i = first; i < last; ++i) {
     Piece& piece = pieces_[i];
     const EdgeEvaluation e = p_->evaluator->evaluate(piece.motion);
@@ -286,11 +285,16 @@ bool HybridPipeline::reseed(const Pose2& from, TickResult& r, bool first) {
   PlanRequest request;
   request.start = from;
   request.goal = goal_;
-  // The first seed gets the planner's own budget; a re-seed while driving may get less.
-  request.budget = params_.reseed_iterations && !first
-                       ? PlanBudget(params_.reseed_time_s, params_.reseed_iterations)
-                       : PlanBudget(params_.reseed_time_s);
+  // The first seed gets the planner's own budget; a re-seed while driving may get less, and
+  // the planner's own when that finds nothing, before the vehicle stops.
+  const bool short_budget = params_.reseed_iterations && !first;
+  request.budget = short_budget ? PlanBudget(params_.reseed_time_s, params_.reseed_iterations)
+                                : PlanBudget(params_.reseed_time_s);
   PlanResult plan = p_->global_planner->plan(request);
+  if (!plan.status.ok() && short_budget && plan.status.outcome == PlanOutcome::no_path) {
+    request.budget = PlanBudget(params_.reseed_time_s);
+    plan = p_->global_planner->plan(request);
+  }
   if (!plan.status.ok()) {
     stop({plan.status.outcome, "no repair and no global path: " + plan.status.message}, r);
     return false;

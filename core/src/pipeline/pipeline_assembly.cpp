@@ -27,7 +27,8 @@ void assembleOn(AssembledPipeline& p, const PipelineConfig& config,
   p.timing_ms["cost_update"] = msSince(t_cost);
   p.evaluator = std::make_unique<EdgeEvaluator>(
       *p.map, *p.cost_model, config.vehicle,
-      EdgeEvaluatorParams{int(config.cost_model.integer("quadrature_order"))});
+      EdgeEvaluatorParams{int(config.cost_model.integer("quadrature_order")),
+                          config.cost_model.number("clearance_m")});
   if (config.primitives)
     p.primitives = makeConfiguredPlugin<PrimitiveSet>(registry, *config.primitives,
                                                       pluginContext(config, *config.primitives));

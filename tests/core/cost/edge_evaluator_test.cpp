@@ -198,6 +198,25 @@ TEST_F(EdgeEvaluatorTest, ReportsWhyAnEdgeIsInadmissible) {
   EXPECT_EQ(off.check, "map");
 }
 
+// The clearance grows the body the planner checks: an edge whose body passes 5 cm beside a
+// post is admissible without it and collides with 10 cm of clearance.
+TEST_F(EdgeEvaluatorTest, ClearanceGrowsTheCheckedBody) {
+  auto& occupancy = map_.addFloatLayer(layers::kOccupancy, 0.0f);
+  occupancy(110, 100) = 1.0f;          // the cell [1.0, 1.1) x [0.0, 0.1)
+  const double y = 0.1 + 0.15 + 0.05;  // the body's half width is 0.15 m
+  const Primitive beside{{0.0, y, 0.0}, "S", {{'S', 0.0, 2.0}}};
+  EXPECT_TRUE(evaluator().evaluate(beside).admissible);
+  model_ = CostModel(terms_, map_, FusionParams{1e9, 0.0});
+  model_.updateAll(map_);
+  const EdgeEvaluator grown(map_, model_, smallCar(), EdgeEvaluatorParams{2, 0.1});
+  EXPECT_DOUBLE_EQ(grown.bodyWidth(), 0.5);
+  EXPECT_DOUBLE_EQ(grown.bodyLength(), 0.6);
+  const EdgeEvaluation e = grown.evaluate(beside);
+  EXPECT_FALSE(e.admissible);
+  EXPECT_EQ(e.check, "collision") << e.reason;
+  EXPECT_TRUE(grown.evaluate({{0.0, y + 0.1, 0.0}, "S", {{'S', 0.0, 2.0}}}).admissible);
+}
+
 TEST_F(EdgeEvaluatorTest, LethalTerrainAndSteepGroundAreRejected) {
   auto& h = map_.floatLayer(layers::kElevation);
   for (int iy = 0; iy < 200; ++iy)

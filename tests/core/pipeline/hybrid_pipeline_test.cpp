@@ -217,6 +217,23 @@ TEST(HybridPipeline, AWallBeyondTheRepairHorizonForcesAGlobalReseed) {
   EXPECT_GT(at(h.committed(), 1e9).pose.x, 36.0);  // still reaches the goal
 }
 
+// A re-seed on a short iteration budget that finds nothing gets the planner's own budget
+// before the vehicle is stopped.
+TEST(HybridPipeline, AReseedThatFindsNothingOnItsShortBudgetRetriesWithThePlannersOwn) {
+  World w(config(", horizon_m: 6"));
+  HybridParams short_reseeds = kParams;
+  short_reseeds.reseed_iterations = 1;  // one RRT* iteration cannot cross 34 m
+  short_reseeds.lookahead_m = 1e3;
+  HybridPipeline h(w.p, short_reseeds);
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  const TickResult r = h.tick(0.01, kStart, {w.fill(layers::kOccupancy, [](double x, double y) {
+                                return std::abs(x - 20.0) < 0.15 && y < 20.0 ? 1.0f : NAN;
+                              })});
+  ASSERT_EQ(r.action, HybridAction::reseeded) << r.status.message;
+  expectDrivable(w.p, h.committed());
+  EXPECT_GT(at(h.committed(), 1e9).pose.x, 36.0);
+}
+
 TEST(HybridPipeline, AClosedBoxAroundTheGoalStopsTheVehicleWithTheReason) {
   World w(config());
   HybridParams whole_path = kParams;

@@ -467,7 +467,9 @@ TEST(TerrainMapper, AnObstacleThatLeavesIsClearedOnlyOnConfidentFreeSpace) {
   ASSERT_LT(occupied_for, cleared_by);
   for (int i = 1; i <= cleared_by; ++i) {
     mapper.integrate(scanScene(w.scene, w.lidar, w.sensor, 0.0, &noise));
-    if (i <= occupied_for) ASSERT_EQ(occ[face], 1.0f) << "cleared after " << i << " scans";
+    if (i <= occupied_for) {
+      ASSERT_EQ(occ[face], 1.0f) << "cleared after " << i << " scans";
+    }
   }
   EXPECT_EQ(occ[face], 0.0f);
 }

@@ -28,6 +28,7 @@ struct EdgeEvaluation {
 
 struct EdgeEvaluatorParams {
   int quadrature_order = 2;  // Gauss-Legendre points per sub-interval (exact to cubics)
+  double clearance_m = 0.0;  // the checked body is the footprint grown by this on every side
 };
 
 // The one interface through which every planner prices and checks motion (SPEC §3):
@@ -57,6 +58,9 @@ class EdgeEvaluator {
   const CostModel& costModel() const { return *model_; }
   const EdgeEvaluatorParams& params() const { return params_; }
   const FootprintTable& footprint() const { return footprint_; }
+  // The body the planner keeps clear of obstacles: the vehicle's footprint plus the clearance.
+  double bodyLength() const { return body_length_; }
+  double bodyWidth() const { return body_width_; }
 
  private:
   struct RasterTerm {
