@@ -206,6 +206,22 @@ std::size_t HybridPipeline::spliceIndex() const {
                             params_.splice_ahead_m);
 }
 
+// A lattice detour is checked edge by edge, each from its own lattice state: chained as one
+// primitive, the arc lengths summed over samples put the later edges ~1e-13 m off their
+// lattice states, and an edge that grazes a lethal cell's corner (lattice states are cell
+// corners) then flips.
+std::string HybridPipeline::recheckLatticePath(const Path& path) const {
+  const StateLattice& lattice = p_->primitives->lattice();
+  for (std::size_t a = 0; a + 1 < path.size();) {
+    std::size_t b = a + 1;
+    while (b + 1 < path.size() && !onLatticeState(lattice, path[b].pose)) ++b;
+    const EdgeEvaluation e = p_->evaluator->evaluate(primitiveAlong(path, a, b));
+    if (!e.admissible) return e.reason;
+    a = b;
+  }
+  return "";
+}
+
 bool HybridPipeline::blockedWithin(double distance_m) const {
   for (const Piece& piece : pieces_) {
     if (piece.to <= progress_) continue;
@@ -266,9 +282,8 @@ std::string HybridPipeline::tryRepair(const PlanBudget& budget, TickResult& r, b
       !posesMeet(repair.detour.front().pose, committed_[k].pose) ||
       !posesMeet(repair.detour.back().pose, backbone_[repair.rejoin_index].pose))
     return "the detour does not join the committed path and the backbone";
-  const EdgeEvaluation e =
-      p_->evaluator->evaluate(primitiveAlong(repair.detour, 0, repair.detour.size() - 1));
-  if (!e.admissible) return "the edge evaluator rejects the detour: " + e.reason;
+  if (const std::string why = recheckLatticePath(repair.detour); !why.empty())
+    return "the edge evaluator rejects the detour: " + why;
   Path spliced(committed_.begin() + std::ptrdiff_t(progress_),
                committed_.begin() + std::ptrdiff_t(k) + 1);
   append(spliced, repair.detour, 0);

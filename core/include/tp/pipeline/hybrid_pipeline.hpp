@@ -91,6 +91,7 @@ class HybridPipeline {
   void repairOrReseed(const Pose2& vehicle, TickResult& r);
   std::string tryRepair(const PlanBudget& budget, TickResult& r, bool& unfinished);
   bool blockedWithin(double distance_m) const;
+  std::string recheckLatticePath(const Path& path) const;
   bool reseed(const Pose2& from, TickResult& r, bool first);
   bool adopt(Path backbone, const Pose2& vehicle, TickResult& r);
   void stop(PlanStatus why, TickResult& r);
