@@ -4,6 +4,7 @@
 
 #include "path_follower.hpp"
 #include "prior_map.hpp"
+#include "sensor_log.hpp"
 #include "sim_random.hpp"
 #include "terrain_mapper.hpp"
 #include "tp/map/region_set.hpp"
@@ -79,8 +80,10 @@ class Simulation::Trial {
       mapper_ = std::make_unique<perception::TerrainMapper>(*pipeline_.map, s_.mapping);
   }
 
-  RunResult run(const ProgressFn& progress) {
+  RunResult run(const RunOptions& options) {
     const auto t0 = SteadyClock::now();
+    if (!options.record_dir.empty()) startLog(options);
+    const ProgressFn& progress = options.progress;
     // The vehicle looks around before it plans; the clock starts when it sets off.
     for (int k = 0; k < s_.simulation.initial_scans; ++k) sense(0.0);
     if (!pending_.empty()) {
@@ -130,9 +133,11 @@ class Simulation::Trial {
     const auto scan = sim_.lidar_->scan(
         sim_.lidar_->sensorToWorld(at, state_.pose.yaw, c.pitch, c.roll), t, rng_);
     lidar_ms_ += msSince(t0);
+    const auto soil = soilSighting();
+    if (log_) log_->addScan(scan), log_->addSoilSighting(t, soil);
     const auto t1 = SteadyClock::now();
     for (const MapChange& ch : mapper_->integrate(scan)) addPending(ch);
-    for (const MapChange& ch : mapper_->observeSoil(soilSighting())) addPending(ch);
+    for (const MapChange& ch : mapper_->observeSoil(soil)) addPending(ch);
     mapping_ms_ += msSince(t1);
   }
 
@@ -204,6 +209,9 @@ class Simulation::Trial {
     const TerrainContact contact = judge_.contact(state_.pose);
     r_.trajectory.push_back({t, state_.pose, state_.speed_mps, state_.curvature, contact.z,
                              contact.pitch, contact.roll, f.cross_track_m});
+    if (log_)
+      log_->addPose(t, state_.pose.x, state_.pose.y, state_.pose.yaw, contact.z, contact.pitch,
+                    contact.roll, state_.speed_mps);
     if (auto v = judge_.check(state_.pose)) {
       r_.failure = v;
       end(v->outcome, v->detail);
@@ -240,6 +248,12 @@ class Simulation::Trial {
       r_.plans.push_back({t, toString(res.action), res.trigger, hybrid_.committed()});
   }
 
+  void startLog(const RunOptions& options) {
+    log_.emplace(options.record_dir, options.record_meta);
+    const TerrainMap& truth = sim_.world_->map();
+    log_->setSoilGrid(truth.geometry(), truth.labelLayer(layers::kSoilLabel).legend);
+  }
+
   void end(Outcome o, std::string reason) {
     r_.outcome = o;
     r_.reason = std::move(reason);
@@ -268,6 +282,7 @@ class Simulation::Trial {
     r_.sim_time_s = r_.trajectory.empty() ? 0.0 : r_.trajectory.back().t;
     r_.wall_time_s = msSince(t0) / 1e3;
     runOracle();
+    if (log_) log_->finish();
     // The pipeline's plugins point at the map: it moves out as a whole and outlives them.
     r_.belief = std::move(pipeline_.map);
     return std::move(r_);
@@ -282,6 +297,7 @@ class Simulation::Trial {
   PathFollower follower_;
   VehicleKinematics kinematics_;
   std::unique_ptr<perception::TerrainMapper> mapper_;
+  std::optional<perception::SensorLogWriter> log_;
   std::mt19937_64 rng_;
   VehicleState state_;
   // What the mapping changed since the last delivery, per layer. The mapping writes the belief
@@ -295,7 +311,14 @@ class Simulation::Trial {
 
 RunResult Simulation::run(const Pose2& start, const Pose2& goal, std::uint64_t seed,
                           const ProgressFn& progress) const {
-  return Trial(*this, start, goal, seed).run(progress);
+  RunOptions options;
+  options.progress = progress;
+  return run(start, goal, seed, options);
+}
+
+RunResult Simulation::run(const Pose2& start, const Pose2& goal, std::uint64_t seed,
+                          const RunOptions& options) const {
+  return Trial(*this, start, goal, seed).run(options);
 }
 
 }  // namespace tp::sim

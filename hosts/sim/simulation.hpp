@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,6 +65,15 @@ struct RunResult {
 // Progress of a long run: sim time, distance to the goal.
 using ProgressFn = std::function<void(double t, double to_goal_m, int repairs)>;
 
+struct RunOptions {
+  ProgressFn progress;
+  // Non-empty: the run's sensor data (every LiDAR scan as PCD, the vehicle's pose each tick, the
+  // soil sightings) is logged there (hosts/perception/sensor_log.hpp), so that a host can replay
+  // it. The directory must not exist or be empty; it appears only once the run has ended.
+  std::filesystem::path record_dir;
+  nlohmann::json record_meta;  // what the log's manifest says about the run (config, seed, ...)
+};
+
 // The paper's evaluation loop (SPEC §6): a vehicle drives the TRUE world with the hybrid
 // pipeline, which starts from the prior and learns the world through the emulated LiDAR and the
 // mapping; a judge that sees only the truth decides how the trial ended.
@@ -81,6 +92,8 @@ class Simulation {
   // A fresh pipeline on a copy of the prior for each run: runs are independent.
   RunResult run(const Pose2& start, const Pose2& goal, std::uint64_t seed,
                 const ProgressFn& progress = {}) const;
+  RunResult run(const Pose2& start, const Pose2& goal, std::uint64_t seed,
+                const RunOptions& options) const;
 
  private:
   class Trial;

@@ -42,7 +42,7 @@ Action addRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run", "Drive the config's vehicle through its simulated world with the hybrid pipeline");
   struct Options {
-    std::string config, out, start, goal;
+    std::string config, out, start, goal, record;
     std::optional<std::uint64_t> seed;
     bool quiet = false;
   };
@@ -53,6 +53,9 @@ Action addRunCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Override the config's seed (world, prior, sensors)");
   cmd->add_option("--start", o->start, "Start state X,Y,YAW (m, m, rad); default: the config's");
   cmd->add_option("--goal", o->goal, "Goal state X,Y,YAW (m, m, rad); default: the config's");
+  cmd->add_option("--record", o->record,
+                  "Log the sensor data (LiDAR clouds as PCD, poses, soil labels, manifest.json) "
+                  "into this directory, for a host to replay; it must not exist or be empty");
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   return [o] {
     PluginRegistry registry;
@@ -64,8 +67,15 @@ Action addRunCommand(CLI::App& app) {
     const sim::Simulation sim(config, registry);
     const double straight = (q.goal.position() - q.start.position()).norm();
     const bool progress = !o->quiet && sim.settings().simulation.progress_every_s > 0;
-    const sim::RunResult r =
-        sim.run(q.start, q.goal, config.seed, progress ? progressPrinter(straight) : nullptr);
+    sim::RunOptions options;
+    if (progress) options.progress = progressPrinter(straight);
+    options.record_dir = o->record;
+    options.record_meta = {{"config", config.file.string()},
+                           {"seed", config.seed},
+                           {"commit", build::kGitCommit},
+                           {"start", {q.start.x, q.start.y, q.start.yaw}},
+                           {"goal", {q.goal.x, q.goal.y, q.goal.yaw}}};
+    const sim::RunResult r = sim.run(q.start, q.goal, config.seed, options);
     if (progress && isatty(STDERR_FILENO)) std::fputc('\n', stderr);
     const nlohmann::json summary = sim::runSummary(r, build::kGitCommit);
     if (!o->out.empty()) {

@@ -102,6 +102,26 @@ TEST(TplanCli, RunDrivesTheScenarioAndWritesACompleteOutputDirectory) {
     EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("staging")));
 }
 
+TEST(TplanCli, RunRefusesToRecordIntoADirectoryThatHoldsSomething) {
+  test::TempDir dir;
+  const auto config = dir.write(
+      "small.yaml", "include: " + test::sourceDir() +
+                        "/configs/default.yaml\n"
+                        "map: {type: synthetic, cells_x: 120, cells_y: 120, resolution_m: 0.1, "
+                        "amplitude_m: 0.3, obstacle_density: 0.0}\n"
+                        "start: [3.0, 6.0, 0.0]\ngoal: [9.0, 6.0, 0.0]\n");
+  fs::create_directories(dir / "log");
+  dir.write("log/keep.txt", "mine");
+  const auto r =
+      test::runCommand(tplan("run " + config.string() + " --record " + (dir / "log").string() +
+                             " --out " + (dir / "run").string()));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr((dir / "log").string()));
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  EXPECT_TRUE(fs::exists(dir / "log" / "keep.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "log"), fs::directory_iterator{}), 1);
+}
+
 TEST(TplanCli, RunRefusesAConfigWithoutTheHybridsPlanners) {
   test::TempDir dir;
   const auto config =

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "run_summary.hpp"
+#include "sensor_log.hpp"
 #include "sim_settings.hpp"
 #include "test_support.hpp"
 #include "tp/io/synthetic_terrain.hpp"
@@ -30,7 +31,8 @@ std::string config(const std::string& extra = "") {
          "primitives: {type: dubins, lattice_resolution_m: 0.5, heading_bins: 16}\n"
          "global_planner: {type: vd_rrt_star, max_iterations: 3000}\n"
          "local_repairer: {type: vd_dstar_lite, horizon_m: 15}\n"
-         "hybrid: {repair_time_s: 30, reseed_time_s: 60}\n"
+         "hybrid: {repair_time_s: 30, reseed_time_s: 60, repair_slice_s: 30, "
+         "repair_slice_iterations: 384}\n"
          "start: [3.0, 8.0, 0.0]\ngoal: [26.0, 8.0, 0.0]\n"
          "simulation: {oracle: true}\n" +
          extra;
@@ -88,6 +90,41 @@ TEST(Simulation, SameSeedSameSummaryAndTrajectory) {
   EXPECT_EQ(summaries[0], summaries[1]);
   EXPECT_EQ(csv[0], csv[1]);
   EXPECT_GT(csv[0].size(), 1000u);
+}
+
+// `--record`: the log holds every scan the mapping took (the initial look-around and one per
+// LiDAR period), the pose of every tick as the trajectory has it, bit for bit, and a sighting
+// of soil per scan; a second run into the same directory is refused before it starts.
+TEST(Simulation, RecordsItsSensorDataForReplay) {
+  Loaded l(config());
+  test::TempDir out;
+  const Simulation sim(l.config, l.registry);
+  RunOptions options;
+  options.record_dir = out / "log";
+  options.record_meta = {{"seed", 3}};
+  const RunResult r = sim.run(*l.config.start, *l.config.goal, 3, options);
+  ASSERT_EQ(r.outcome, Outcome::success) << r.reason;
+  const perception::SensorLogReader log(out / "log");
+  const std::size_t initial = std::size_t(sim.settings().simulation.initial_scans);
+  const double period = 1.0 / sim.settings().lidar.rate_hz;
+  ASSERT_GT(log.scanCount(), initial + 100);
+  for (std::size_t i = 0; i < log.scanCount(); ++i) {
+    const double expect = i < initial ? 0.0 : double(i - initial + 1) * period;
+    ASSERT_NEAR(log.scan(i).stamp_s, expect, 1e-9) << i;
+  }
+  // The last scan is of the last tick (the one that arrived, which has no trajectory sample).
+  EXPECT_NEAR(log.scan(log.scanCount() - 1).stamp_s, r.trajectory.back().t, period);
+  EXPECT_GT(log.scan(log.scanCount() - 1).cloud.size(), 1000u);
+  // The look-around's sightings share stamp 0 and read back as one.
+  EXPECT_EQ(log.soil().size(), log.scanCount() - (initial - 1));
+  ASSERT_EQ(log.poses().size(), r.trajectory.size());
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    ASSERT_EQ(log.poses()[i].x, r.trajectory[i].pose.x) << i;
+    ASSERT_EQ(log.poses()[i].yaw, r.trajectory[i].pose.yaw) << i;
+    ASSERT_EQ(log.poses()[i].stamp_s, r.trajectory[i].t) << i;
+  }
+  EXPECT_EQ(log.meta().at("seed"), 3);
+  EXPECT_THROW(sim.run(*l.config.start, *l.config.goal, 3, options), InputError);
 }
 
 // A boulder the prior does not show stands on the straight line, 13 m from the start and beyond
