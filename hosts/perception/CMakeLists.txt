@@ -3,6 +3,4 @@
 add_library(tp_perception_scan INTERFACE)
 target_include_directories(tp_perception_scan INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp_perception_scan INTERFACE pcl_common Eigen3::Eigen)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake AND NOT "perception" IN_LIST TP_DEV_SKIP)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
-endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
