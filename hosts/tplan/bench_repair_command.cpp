@@ -74,15 +74,24 @@ Trial runTrial(const PipelineConfig& config, AssembledPipeline& p, HybridPipelin
   std::vector<float> before;
   const Pose2 post = backbone[sampleAt(backbone, s_vehicle + o.ahead_m)].pose;
   const MapChange change = setObstacle(*p.map, post, 0.5 * o.obstacle_m, &before, nullptr);
-  const TickResult r = h.tick(0.0, vehicle, {change});
+  // A repair sliced over ticks (hybrid.repair_slice_*) goes on while the vehicle stands.
+  TickResult r = h.tick(0.0, vehicle, {change});
+  double repair_ms = r.timing_ms.at("planner_update"), tick_ms = 0.0, expansions = 0.0;
+  for (int k = 1;; ++k) {
+    repair_ms += r.timing_ms.count("repair") ? r.timing_ms.at("repair") : 0.0;
+    tick_ms = std::max(tick_ms, r.timing_ms.at("total"));
+    expansions += r.stats.count("expansions") ? r.stats.at("expansions") : 0.0;
+    if (r.action != HybridAction::repairing || k > 100000) break;
+    r = h.tick(0.01 * k, vehicle, {});
+  }
   t.action = toString(r.action);
   if (!r.repair_failure.empty()) std::cerr << "trial: not repaired: " << r.repair_failure << "\n";
   if (r.action == HybridAction::repaired) {
     // The repairer's whole share of the change: re-pricing the edges it crosses (its
-    // onMapUpdate) and the search.
-    t.repair_ms = r.timing_ms.at("repair") + r.timing_ms.at("planner_update");
-    t.tick_ms = r.timing_ms.at("total");
-    t.expansions = r.stats.count("expansions") ? r.stats.at("expansions") : NAN;
+    // onMapUpdate) and the search, over all the ticks it took; the longest of those ticks.
+    t.repair_ms = repair_ms;
+    t.tick_ms = tick_ms;
+    t.expansions = expansions;
     // The repaired cost from the splice state on, against the oracle's from scratch (the
     // repaired path itself is a bound that keeps the oracle's graph small).
     const StateLattice& lattice = p.primitives->lattice();
