@@ -25,7 +25,7 @@ std::string config(const test::TempDir& dir, const std::string& extra = "") {
                  "local_repairer: {type: vd_dstar_lite}\n"
                  "start: [3, 12, 0]\ngoal: [37, 12, 0]\n"
                  // Budgets no machine runs out of (the sanitizer build is ten times slower).
-                 "hybrid: {repair_time_s: 60, reseed_time_s: 60}\n" +
+                 "hybrid: {repair_time_s: 60, repair_slice_s: 60, reseed_time_s: 60}\n" +
                  extra)
       .string();
 }
