@@ -314,7 +314,11 @@ void loadCloud(const std::string& file, pcl::PointCloud<pcl::PointXYZ>& cloud) {
   } catch (const std::exception& e) {  // pcl::IOException, std::out_of_range from the parser
     throw InputError(file + ": corrupt PCD file (" + e.what() + ")");
   }
-  pcl::fromPCLPointCloud2(blob, cloud);
+  // fromPCLPointCloud2 of PCL 1.13 takes &cloud[0] of an empty cloud (undefined behaviour).
+  if (blob.width * blob.height == 0)
+    cloud.clear();
+  else
+    pcl::fromPCLPointCloud2(blob, cloud);
   cloud.sensor_origin_ = origin;
   cloud.sensor_orientation_ = orientation;
 }
