@@ -137,6 +137,7 @@ bool VdDStarLite::needsNewSearch(const LatticeState& start) const {
 void VdDStarLite::startSearch(const LatticeState& start, std::size_t first_goal) {
   const Pose2 p = lattice_->pose(start);
   costs_->refreshLayers();
+  pending_ = RegionSet();  // a fresh search reads the map as it is
   const LatticeEdgeCosts* costs = costs_.get();
   search_ = std::make_unique<dstar::LatticeDStarLite>(
       *lattice_,
