@@ -48,7 +48,7 @@ hybrid:
   epsilon: 0.02             # repair when the remaining path's J rises by 2% (SPEC §3 default)
   splice_ahead_m: 1.0       # detours leave the committed path at the first lattice state 1 m ahead
   lookahead_m: 15.0         # blockages and cost rises farther along the path wait till they come closer
-  repair_time_s: 1.0        # a repair may go on over ticks for this long in all, then re-seed
+  repair_time_s: 5.0        # a repair may go on over ticks for this long in all (a fail-safe), then re-seed
   repair_slice_iterations: 384   # each tick's share of a repair (~4 ms); iterations keep runs repeatable
   repair_slice_s: 0.05      # ... and the clock only as a fail-safe, so that a loaded machine gives the same run
   reseed_iterations: 15000  # a re-seed while driving: VD-RRT* for ~1 s instead of the seed's 40k

@@ -206,10 +206,10 @@ std::size_t HybridPipeline::spliceIndex() const {
                             params_.splice_ahead_m);
 }
 
-// A lattice detour is checked edge by edge, each from its own lattice state: chained as one
-// primitive, the arc lengths summed over samples put the later edges ~1e-13 m off their
-// lattice states, and an edge that grazes a lethal cell's corner (lattice states are cell
-// corners) then flips.
+// A path through lattice states (a detour, a VD-RRT* backbone) is checked piece by piece
+// between them, each from its own state: chained as one primitive, the arc lengths summed over
+// samples put the later pieces ~1e-13 m off their states, and a piece that grazes a lethal
+// cell's corner (lattice states are cell corners) then flips.
 std::string HybridPipeline::recheckLatticePath(const Path& path) const {
   const StateLattice& lattice = p_->primitives->lattice();
   for (std::size_t a = 0; a + 1 < path.size();) {
@@ -321,8 +321,7 @@ bool HybridPipeline::reseed(const Pose2& from, TickResult& r, bool first) {
 // search from just ahead of the vehicle, so that the first repair is already incremental.
 bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r) {
   repair_spent_ms_ = -1.0;
-  if (backbone.size() < 2 ||
-      !p_->evaluator->evaluate(primitiveAlong(backbone, 0, backbone.size() - 1)).admissible) {
+  if (backbone.size() < 2 || !recheckLatticePath(backbone).empty()) {
     stop({PlanOutcome::no_path, "the backbone is not drivable (the edge evaluator rejects it)"}, r);
     return false;
   }
