@@ -70,16 +70,24 @@ TEST(TplanCli, ValidateReportsThreeMistakesWithLineAndColumnAndExits2) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;
 }
 
+// The default scenario's sections on a small flat world of `cells_x` x 120 cells, from (3, 6)
+// to (goal_x, 6).
+fs::path smallScenario(const test::TempDir& dir, int cells_x, double goal_x,
+                       const std::string& extra = "") {
+  return dir.write(
+      "small.yaml",
+      "include: " + test::sourceDir() +
+          "/configs/default.yaml\nmap: {type: synthetic, cells_x: " + std::to_string(cells_x) +
+          ", cells_y: 120, resolution_m: 0.1, amplitude_m: 0.3, "
+          "obstacle_density: 0.0}\n" +
+          extra + "start: [3.0, 6.0, 0.0]\ngoal: [" + std::to_string(goal_x) + ", 6.0, 0.0]\n");
+}
+
 TEST(TplanCli, RunDrivesTheScenarioAndWritesACompleteOutputDirectory) {
   // The default scenario on a 24 m x 12 m world: the same sections, a short drive.
   test::TempDir dir;
-  const auto config = dir.write(
-      "small.yaml", "include: " + test::sourceDir() +
-                        "/configs/default.yaml\n"
-                        "map: {type: synthetic, cells_x: 240, cells_y: 120, resolution_m: 0.1, "
-                        "amplitude_m: 0.3, obstacle_density: 0.0}\n"
-                        "global_planner: {type: vd_rrt_star, max_iterations: 3000}\n"
-                        "start: [3.0, 6.0, 0.0]\ngoal: [20.0, 6.0, 0.0]\n");
+  const auto config =
+      smallScenario(dir, 240, 20.0, "global_planner: {type: vd_rrt_star, max_iterations: 3000}\n");
   const auto out = dir / "run";
   const auto r =
       test::runCommand(tplan("run " + config.string() + " --seed 4 --out " + out.string()));
@@ -104,12 +112,7 @@ TEST(TplanCli, RunDrivesTheScenarioAndWritesACompleteOutputDirectory) {
 
 TEST(TplanCli, RunRefusesToRecordIntoADirectoryThatHoldsSomething) {
   test::TempDir dir;
-  const auto config = dir.write(
-      "small.yaml", "include: " + test::sourceDir() +
-                        "/configs/default.yaml\n"
-                        "map: {type: synthetic, cells_x: 120, cells_y: 120, resolution_m: 0.1, "
-                        "amplitude_m: 0.3, obstacle_density: 0.0}\n"
-                        "start: [3.0, 6.0, 0.0]\ngoal: [9.0, 6.0, 0.0]\n");
+  const auto config = smallScenario(dir, 120, 9.0);
   fs::create_directories(dir / "log");
   dir.write("log/keep.txt", "mine");
   const auto r =
