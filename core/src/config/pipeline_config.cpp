@@ -279,6 +279,10 @@ const ParamSchema& hybridSchema() {
       integerParam("reseed_iterations", 0, 0, 1e12,
                    "iteration budget of a re-seed; 0 = the planner's own"),
       numberParam("reseed_time_s", 2.0, "s", 1e-3, 600.0, "time budget of a global re-seed"),
+      numberParam("backtrack_m", 3.0, "m", 0.0, 100.0,
+                  "when no global path leads out from the vehicle, it backs up this far along "
+                  "the trail it drove and re-seeds from there; 0 = never"),
+      integerParam("max_backtracks", 3, 0, 1000, "backtracks in one run, at most"),
       numberParam("lookahead_m", 15.0, "m", 0.5, 1.0e4,
                   "triggers look this far along the committed path; keep it below the "
                   "repairer's horizon so that a detour can rejoin behind what it avoids"),

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tp/motion/path_primitive.hpp"
+#include "tp/motion/primitive_sampler.hpp"
 #include "tp/motion/state_lattice.hpp"
 
 namespace tp {
@@ -17,6 +18,8 @@ using Clock = SteadyClock;
 
 // Pieces of the committed path are at most this long, so that a map change re-prices little.
 constexpr double kPieceLength = 2.0;
+// Sample spacing of a backtrack motion put in front of a re-seed.
+constexpr double kLeadInStep = 0.05;
 
 // `tail` appended to `head`, whose last sample is `tail`'s first; arc length continues.
 void append(Path& head, const Path& tail, std::size_t from) {
@@ -42,6 +45,8 @@ HybridParams HybridParams::from(const ParamValues& v) {
   p.repair_slice_iterations = std::uint64_t(v.integer("repair_slice_iterations"));
   p.brake_distance_m = v.number("brake_distance_m");
   p.reseed_iterations = std::uint64_t(v.integer("reseed_iterations"));
+  p.backtrack_m = v.number("backtrack_m");
+  p.max_backtracks = int(v.integer("max_backtracks"));
   return p;
 }
 
@@ -64,7 +69,7 @@ const char* toString(HybridAction a) {
 }
 
 HybridPipeline::HybridPipeline(AssembledPipeline& p, HybridParams params)
-    : p_(&p), params_(params) {
+    : p_(&p), params_(params), trail_(2.0 * params.backtrack_m) {
   if (!p.global_planner || !p.local_repairer || !p.primitives)
     throw InputError("the hybrid pipeline needs a global_planner, a local_repairer and primitives");
 }
@@ -74,6 +79,8 @@ TickResult HybridPipeline::start(const Pose2& vehicle, const Pose2& goal) {
   TickResult r;
   goal_ = goal;
   stopped_ = false;
+  trail_.clear();
+  backtracks_ = 0;
   if (reseed(vehicle, r, /*first=*/true)) r.action = HybridAction::seeded;
   const auto prime = r.timing_ms.find("prime");
   r.timing_ms["seed"] = msSince(t0) - (prime == r.timing_ms.end() ? 0.0 : prime->second);
@@ -87,6 +94,8 @@ TickResult HybridPipeline::startWith(const Path& backbone, const Pose2& goal,
   TickResult r;
   goal_ = goal;
   stopped_ = false;
+  trail_.clear();
+  backtracks_ = 0;
   if (adopt(backbone, vehicle, r)) r.action = HybridAction::seeded;
   r.timing_ms["total"] = msSince(t0);
   return r;
@@ -102,6 +111,7 @@ TickResult HybridPipeline::tick(double, const Pose2& vehicle,
     changed = distinctRegions(applyMapChanges(*p_, &r.timing_ms));
   }
   if (!stopped_) {
+    trail_.observe(vehicle);
     advance(vehicle);
     const auto t1 = Clock::now();
     if (!changed.empty()) recheck(changed);
@@ -297,6 +307,14 @@ std::string HybridPipeline::tryRepair(const PlanBudget& budget, TickResult& r, b
 }
 
 bool HybridPipeline::reseed(const Pose2& from, TickResult& r, bool first) {
+  const PlanResult plan = planFrom(from, first);
+  if (plan.status.ok()) return adopt(plan.path, from, r);
+  if (!first && backtrack(from, r)) return true;
+  stop({plan.status.outcome, "no repair and no global path: " + plan.status.message}, r);
+  return false;
+}
+
+PlanResult HybridPipeline::planFrom(const Pose2& from, bool first) {
   PlanRequest request;
   request.start = from;
   request.goal = goal_;
@@ -310,16 +328,27 @@ bool HybridPipeline::reseed(const Pose2& from, TickResult& r, bool first) {
     request.budget = PlanBudget(params_.reseed_time_s);
     plan = p_->global_planner->plan(request);
   }
-  if (!plan.status.ok()) {
-    stop({plan.status.outcome, "no repair and no global path: " + plan.status.message}, r);
-    return false;
-  }
-  return adopt(std::move(plan.path), from, r);
+  return plan;
+}
+
+// The vehicle has driven where no global path leads out (a pocket a forward-only vehicle
+// cannot turn in): it backs up along its own trail, which it drove a moment ago, and the
+// planner starts from there. The committed path is the reverse motion, a cusp, the new seed.
+bool HybridPipeline::backtrack(const Pose2& vehicle, TickResult& r) {
+  if (backtracks_ >= params_.max_backtracks || !(params_.backtrack_m > 0)) return false;
+  const std::optional<Primitive> back = trail_.backtrack(vehicle, params_.backtrack_m);
+  if (!back || !p_->evaluator->evaluate(*back).admissible) return false;
+  const PlanResult plan = planFrom(primitiveEnd(*back), /*first=*/false);
+  if (!plan.status.ok()) return false;
+  ++backtracks_;
+  trail_.cutBack(vehicle, params_.backtrack_m);
+  r.trigger += r.trigger.empty() ? "backtrack" : "; backtrack";
+  return adopt(plan.path, vehicle, r, samplePrimitive(*back, kLeadInStep));
 }
 
 // Every path is re-checked before it is driven (SPEC §5). The repairer then runs its first
 // search from just ahead of the vehicle, so that the first repair is already incremental.
-bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r) {
+bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r, Path lead_in) {
   repair_spent_ms_ = -1.0;
   if (backbone.size() < 2 || !recheckLatticePath(backbone).empty()) {
     stop({PlanOutcome::no_path, "the backbone is not drivable (the edge evaluator rejects it)"}, r);
@@ -327,6 +356,10 @@ bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r) {
   }
   backbone_ = backbone;
   p_->local_repairer->setBackbone(backbone_, goal_);
+  if (!lead_in.empty()) {
+    append(lead_in, backbone, 0);
+    backbone = std::move(lead_in);
+  }
   commit(std::move(backbone));
   advance(vehicle, INFINITY);
   r.path_changed = true;

@@ -252,6 +252,66 @@ TEST(HybridPipeline, AClosedBoxAroundTheGoalStopsTheVehicleWithTheReason) {
   EXPECT_EQ(h.committed().size(), 1u);  // stay where you are
 }
 
+// The vehicle drives 8 m along its path, observed every 10 cm, and then a pocket closes
+// around it: walls 0.55 m to either side from 1.5 m behind it and one 0.9 m ahead, too
+// narrow for the forward-only Dubins vehicle (R_min 0.5 m, 0.43 m wide) to turn in.
+struct Pocket {
+  Pose2 vehicle;
+  TickResult result;
+};
+Pocket driveIntoAPocket(World& w, HybridPipeline& h) {
+  const Path seed = h.committed();
+  Pose2 vehicle = seed.front().pose;
+  double t = 0;
+  for (double s = 0.1; s <= 8.0; s += 0.1) {
+    vehicle = at(seed, s).pose;
+    EXPECT_EQ(h.tick(t += 0.01, vehicle, {}).action, HybridAction::none);
+  }
+  const Eigen::Vector2d o = vehicle.position();
+  const Eigen::Vector2d f(std::cos(vehicle.yaw), std::sin(vehicle.yaw)), l(-f.y(), f.x());
+  const MapChange walls = w.fill(layers::kOccupancy, [&](double x, double y) {
+    const Eigen::Vector2d d = Eigen::Vector2d(x, y) - o;
+    const double along = d.dot(f), side = std::abs(d.dot(l));
+    const bool sides = along > -1.5 && along < 1.05 && side > 0.55 && side < 0.75;
+    const bool front = along > 0.9 && along < 1.05 && side < 0.75;
+    return sides || front ? 1.0f : NAN;
+  });
+  return {vehicle, h.tick(t + 0.01, vehicle, {walls})};
+}
+
+TEST(HybridPipeline, AVehicleInAPocketBacksUpAlongItsTrailAndReseedsFromThere) {
+  World w(config());
+  HybridPipeline h(w.p, kParams);
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  const Pocket pocket = driveIntoAPocket(w, h);
+  const TickResult& r = pocket.result;
+  ASSERT_EQ(r.action, HybridAction::reseeded) << r.status.message;
+  EXPECT_THAT(r.trigger, HasSubstr("backtrack"));
+  const Path& path = h.committed();
+  expectDrivable(w.p, path);
+  // From the vehicle, about 3 m in reverse along the way it came, then forward to the goal.
+  EXPECT_NEAR(path.front().pose.x, pocket.vehicle.x, 1e-9);
+  EXPECT_NEAR(path.front().pose.y, pocket.vehicle.y, 1e-9);
+  std::size_t cusp = 0;
+  while (cusp < path.size() && path[cusp].reverse) ++cusp;
+  ASSERT_GT(cusp, 0u);
+  ASSERT_LT(cusp, path.size());
+  EXPECT_NEAR(path[cusp].s, 3.0, 0.15);
+  for (std::size_t i = cusp; i < path.size(); ++i) ASSERT_FALSE(path[i].reverse) << i;
+  EXPECT_GT(path.back().pose.x, 36.0);
+}
+
+TEST(HybridPipeline, WithoutBacktrackingAVehicleInAPocketStops) {
+  World w(config());
+  HybridParams no_backtrack = kParams;
+  no_backtrack.backtrack_m = 0.0;
+  HybridPipeline h(w.p, no_backtrack);
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  const TickResult r = driveIntoAPocket(w, h).result;
+  ASSERT_EQ(r.action, HybridAction::stopped);
+  EXPECT_THAT(r.status.message, HasSubstr("no repair and no global path"));
+}
+
 TEST(HybridPipeline, ACostRiseAboveEpsilonTriggersARepairWithoutAnyLethalCell) {
   World w(config());
   HybridPipeline h(w.p, kParams);

@@ -7,6 +7,7 @@
 
 #include "tp/params/param_schema.hpp"
 #include "tp/params/param_values.hpp"
+#include "tp/pipeline/driven_trail.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
 
 namespace tp {
@@ -22,6 +23,8 @@ struct HybridParams {
   std::uint64_t repair_slice_iterations = 0;  // ... and in the repairer's iterations (0: none)
   double brake_distance_m = 3.0;        // a blockage closer than this is repaired within the tick
   std::uint64_t reseed_iterations = 0;  // iteration budget of a re-seed (0: the planner's own)
+  double backtrack_m = 3.0;  // no re-seed from the vehicle: back up this far along its trail
+  int max_backtracks = 3;    // ... at most this often in a run
   static HybridParams from(const ParamValues& values);
 };
 
@@ -55,7 +58,9 @@ struct TickResult {
 // cell ahead becomes lethal (which includes c_total >= C_high) or the remaining path's J rises
 // by more than epsilon, the local repairer finds a lattice detour from a state just ahead of
 // the vehicle back onto the backbone, and it is spliced in. No rejoin: re-seed globally. No
-// path at all: stop, with the reason. Which planner and repairer run is the config's choice.
+// global path from the vehicle (it has driven into a pocket): back up along the trail it
+// drove and re-seed from there. No path at all: stop, with the reason. Which planner and
+// repairer run is the config's choice.
 class HybridPipeline {
  public:
   HybridPipeline(AssembledPipeline& pipeline, HybridParams params);
@@ -93,7 +98,9 @@ class HybridPipeline {
   bool blockedWithin(double distance_m) const;
   std::string recheckLatticePath(const Path& path) const;
   bool reseed(const Pose2& from, TickResult& r, bool first);
-  bool adopt(Path backbone, const Pose2& vehicle, TickResult& r);
+  PlanResult planFrom(const Pose2& from, bool first);
+  bool backtrack(const Pose2& vehicle, TickResult& r);
+  bool adopt(Path backbone, const Pose2& vehicle, TickResult& r, Path lead_in = {});
   void stop(PlanStatus why, TickResult& r);
   std::size_t spliceIndex() const;
 
@@ -105,6 +112,8 @@ class HybridPipeline {
   std::size_t progress_ = 0;
   bool stopped_ = false;
   double repair_spent_ms_ = -1.0;  // >= 0 while a repair goes on over several ticks
+  DrivenTrail trail_;
+  int backtracks_ = 0;
 };
 
 }  // namespace tp
