@@ -27,6 +27,8 @@ cost_terms:                 # J(e) = integral of 1 + sum(weight * term) ds (SPEC
   - type: slope
     weight: 1.0
     tau_slope: 1.0            # fused into c_total with alpha_fuse = 1.5
+    fit_window_cells: 2       # slope of the plane over 0.5 m (the Jackal's length): the mosaic's
+                              # centimetre noise made 1 in 2 false lethal cells near the path
   - type: attitude
     weight: 1.0
     penalty_start: 0.6        # alpha_max = 0.6 pitch_limit, beta_max = 0.6 roll_limit

@@ -1,6 +1,8 @@
 #include "slope_cost.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "tp/plugins/plugin_export.hpp"
 
@@ -29,12 +31,50 @@ ParamSchema SlopeCost::schema() {
                   "saturation of the slope cost: c_slope = min(|grad h|, tau_slope)"),
       numberParam("lethal_slope_rad", 0.7, "rad", 0.0, 1.5,
                   "a cell steeper than this is lethal (atan |grad h| > lethal_slope_rad)"),
+      integerParam("fit_window_cells", 0, 0, 50,
+                   "0: centred differences over the neighbouring cells (the paper's); k > 0: "
+                   "the gradient of the least-squares plane over the (2k+1) x (2k+1) cells "
+                   "around the cell (about the vehicle's length), which averages out the "
+                   "elevation noise of a LiDAR mosaic"),
   };
 }
 
 void SlopeCost::configure(const PluginContext& context) {
   tau_ = context.params.number("tau_slope");
   lethal_gradient_ = std::tan(context.params.number("lethal_slope_rad"));
+  window_ = int(context.params.integer("fit_window_cells"));
+  fit_ = window_ > 0;
+  window_ = std::max(window_, 1);
+}
+
+void SlopeCost::write(double g2, bool unknown, float& cost, float& lethal) const {
+  cost = unknown ? kUnknown : float(std::min(std::sqrt(g2), tau_));
+  lethal = !unknown && g2 > lethal_gradient_ * lethal_gradient_ ? 1.0f : 0.0f;
+}
+
+// h = a + b x + c y by least squares over the known cells of the window (x, y in cells from
+// the centre): exact on planes, and it needs no special case at borders or next to unknown
+// cells. Fewer than three known cells, or all on a line: unknown.
+void SlopeCost::fitCell(const FloatLayer& h, int ix, int iy, double step, FloatLayer& cost,
+                        FloatLayer& lethal) const {
+  const int k = window_;
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, sh = 0, sxh = 0, syh = 0;
+  for (int dy = std::max(-k, -iy); dy <= k && iy + dy < h.ny(); ++dy)
+    for (int dx = std::max(-k, -ix); dx <= k && ix + dx < h.nx(); ++dx) {
+      const double v = h(ix + dx, iy + dy);
+      if (std::isnan(v)) continue;
+      n += 1, sx += dx, sy += dy, sxx += dx * dx, sxy += dx * dy, syy += dy * dy;
+      sh += v, sxh += dx * v, syh += dy * v;
+    }
+  // Centred moments: the slope solves [[cxx cxy] [cxy cyy]] (b c) = (cxh cyh).
+  const double cxx = sxx - sx * sx / std::max(n, 1.0), cyy = syy - sy * sy / std::max(n, 1.0);
+  const double cxy = sxy - sx * sy / std::max(n, 1.0);
+  const double cxh = sxh - sx * sh / std::max(n, 1.0), cyh = syh - sy * sh / std::max(n, 1.0);
+  const double det = cxx * cyy - cxy * cxy;
+  const bool unknown = std::isnan(h(ix, iy)) || n < 3 || !(det > 1e-9 * (cxx + cyy) * (cxx + cyy));
+  const double b = unknown ? 0 : (cyy * cxh - cxy * cyh) / det / step;
+  const double c = unknown ? 0 : (cxx * cyh - cxy * cxh) / det / step;
+  write(b * b + c * c, unknown, cost(ix, iy), lethal(ix, iy));
 }
 
 CostTermLayers SlopeCost::layers() const {
@@ -49,9 +89,7 @@ void SlopeCost::updateCell(const FloatLayer& h, int ix, int iy, double step, Flo
   const double gy = derivative([&](int j) { return double(h(ix, j)); }, iy, h.ny(), step);
   const double g2 = gx * gx + gy * gy;
   // Unknown here, or no known neighbour along an axis: the slope is not observable.
-  const bool unknown = std::isnan(h(ix, iy)) || std::isnan(g2);
-  cost(ix, iy) = unknown ? kUnknown : float(std::min(std::sqrt(g2), tau_));
-  lethal(ix, iy) = !unknown && g2 > lethal_gradient_ * lethal_gradient_ ? 1.0f : 0.0f;
+  write(g2, std::isnan(h(ix, iy)) || std::isnan(g2), cost(ix, iy), lethal(ix, iy));
 }
 
 void SlopeCost::update(TerrainMap& map, const CellRegion& region) {
@@ -59,6 +97,11 @@ void SlopeCost::update(TerrainMap& map, const CellRegion& region) {
   FloatLayer& cost = map.addFloatLayer(layers::kCSlope);
   FloatLayer& lethal = map.addFloatLayer(kLethalLayer, 0.0f);
   const double step = map.geometry().resolution();
+  if (fit_) {
+    for (int iy = region.iy0; iy < region.iy1; ++iy)
+      for (int ix = region.ix0; ix < region.ix1; ++ix) fitCell(h, ix, iy, step, cost, lethal);
+    return;
+  }
   const float inv2 = float(0.5 / step), tau = float(tau_);
   const float lethal2 = float(lethal_gradient_ * lethal_gradient_);
   const int nx = h.nx(), ny = h.ny();

@@ -10,13 +10,14 @@ namespace {
 
 class SlopeCostTest : public ::testing::Test {
  protected:
-  std::shared_ptr<CostTerm> make(double tau = 1.0, double lethal = 0.7) {
+  std::shared_ptr<CostTerm> make(double tau = 1.0, double lethal = 0.7, int window = 0) {
     registry_.addDirectory(test::pluginDir());
     auto t = registry_.create<CostTerm>("slope");
     PluginContext c;
     c.params = ParamValues::defaultsOf(registry_.find(PluginKind::cost_term, "slope")->params);
     c.params.set("tau_slope", tau);
     c.params.set("lethal_slope_rad", lethal);
+    c.params.set("fit_window_cells", std::int64_t(window));
     t->configure(c);
     return t;
   }
@@ -94,6 +95,56 @@ TEST_F(SlopeCostTest, LethalAboveTheSlopeLimit) {
   const auto& lethal = m.floatLayer("lethal_slope");
   EXPECT_EQ(lethal(1, 5), 0.0f);
   EXPECT_EQ(lethal(8, 5), 1.0f);
+}
+
+TEST_F(SlopeCostTest, ThePlaneFitIsExactOnPlanesAlsoAtBordersAndAroundHoles) {
+  auto slope = make(10.0, 0.7, 3);
+  EXPECT_EQ(slope->reach(), 3);
+  TerrainMap m = terrain(0.1, 40, [](double x, double y) { return 0.3 * x - 0.2 * y + 1.0; });
+  auto& h = m.floatLayer(layers::kElevation);
+  for (int ix = 10; ix < 14; ++ix) h(ix, 20) = kUnknown;  // a hole in the middle
+  slope->update(m, m.geometry().full());
+  const auto& c = m.floatLayer(layers::kCSlope);
+  for (int iy = 0; iy < 40; ++iy)
+    for (int ix = 0; ix < 40; ++ix) {
+      if (std::isnan(h(ix, iy))) {
+        EXPECT_TRUE(std::isnan(c(ix, iy)));
+        continue;
+      }
+      EXPECT_NEAR(c(ix, iy), std::hypot(0.3, 0.2), 1e-4) << ix << ", " << iy;
+    }
+}
+
+// A LiDAR mosaic's height noise: on a 0.1 plane with 2 cm white noise, centred differences
+// over 0.2 m put the slope off by ~0.14 (rms), as much as the slope itself; the 7 x 7 fit
+// shrinks that by sqrt(7 * 28) / sqrt(2) ~ 9.9 (least-squares variance sigma^2 / sum dx^2).
+TEST_F(SlopeCostTest, ThePlaneFitAveragesOutHeightNoise) {
+  std::uint64_t state = 12345;
+  auto gauss = [&] {  // Box-Muller on a fixed LCG: the same noise on every machine
+    auto u = [&] {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      return (double(state >> 11) + 0.5) * 0x1.0p-53;
+    };
+    return std::sqrt(-2.0 * std::log(u())) * std::cos(2.0 * M_PI * u());
+  };
+  const TerrainMap noisy =
+      terrain(0.1, 200, [&](double x, double) { return 0.1 * x + 0.02 * gauss(); });
+  auto rmsError = [&](int window) {
+    TerrainMap m = noisy;
+    make(100.0, 1.5, window)->update(m, m.geometry().full());
+    double sum = 0;
+    int n = 0;
+    for (int iy = 10; iy < 190; ++iy)
+      for (int ix = 10; ix < 190; ++ix, ++n) {
+        const double e = m.floatLayer(layers::kCSlope)(ix, iy) - 0.1;
+        sum += e * e;
+      }
+    return std::sqrt(sum / n);
+  };
+  const double centred = rmsError(0), fitted = rmsError(3);
+  EXPECT_GT(centred, 0.08);
+  EXPECT_LT(fitted, 0.03);
+  EXPECT_GT(centred / fitted, 5.0);
 }
 
 }  // namespace
