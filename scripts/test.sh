@@ -13,7 +13,10 @@ if [ "${1:-}" != "--no-sanitize" ]; then
   # Bench programs are not run by the tests; skip them in the sanitizer build.
   "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTP_SANITIZE=ON \
     -DTP_BUILD_BENCH=OFF
+  # The 100 m default-scenario trial runs in the Release pass only: under the sanitizers it
+  # takes ~7 minutes, and every part it drives is tested under them on its own.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:fast_unwind_on_malloc=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
-    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure
+    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure -E '^DefaultScenario\.'
+
 fi
