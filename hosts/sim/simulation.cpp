@@ -63,10 +63,11 @@ class Simulation::Trial {
   Trial(const Simulation& sim, const Pose2& start, const Pose2& goal, std::uint64_t seed)
       : sim_(sim),
         s_(sim.settings_),
-        pipeline_(assemblePipeline(*sim.config_, *sim.registry_, TerrainMap(sim.prior_))),
-        hybrid_(pipeline_, HybridParams::from(sim.config_->hybrid)),
         truth_(assemblePipeline(oracleConfig(*sim.config_), *sim.registry_,
                                 TerrainMap(sim.world_->map()))),
+        oracle_(runOracle(start, goal)),
+        pipeline_(assemblePipeline(*sim.config_, *sim.registry_, TerrainMap(sim.prior_))),
+        hybrid_(pipeline_, HybridParams::from(sim.config_->hybrid)),
         judge_(sim.world_->map(), sim.config_->vehicle, s_.judge),
         follower_(s_.follower, sim.config_->vehicle.speed_mps),
         kinematics_(sim.config_->vehicle,
@@ -259,21 +260,28 @@ class Simulation::Trial {
     r_.reason = std::move(reason);
   }
 
-  void runOracle() {
-    if (!s_.simulation.oracle || !truth_.primitives) return;
+  struct Oracle {
+    bool run = false, feasible = false;
+    std::optional<double> cost;
+  };
+
+  // Before the planner's pipeline exists: the search's graph (~160 MB on the default world)
+  // is freed before the belief, the mapping and the trees take theirs.
+  Oracle runOracle(const Pose2& start, const Pose2& goal) const {
+    if (!s_.simulation.oracle || !truth_.primitives) return {};
     const StateLattice& lattice = truth_.primitives->lattice();
-    const Eigen::Vector2d a = r_.start.position(), b = r_.goal.position();
+    const Eigen::Vector2d a = start.position(), b = goal.position();
     const double budget = s_.simulation.oracle_slack * (b - a).norm() + 10.0;
     const search::LatticeRegion inside = [&](const LatticeState& s) {
       const Eigen::Vector2d p = lattice.pose(s).position();
       return (p - a).norm() + (p - b).norm() <= budget;
     };
     const auto found =
-        search::latticeDijkstra(lattice, *truth_.evaluator, lattice.nearestState(r_.start),
-                                {{lattice.nearestState(r_.goal), 0.0}}, inside);
-    r_.oracle_run = true;
-    r_.feasible = found.found();
-    if (found.found()) r_.oracle_cost = found.cost;
+        search::latticeDijkstra(lattice, *truth_.evaluator, lattice.nearestState(start),
+                                {{lattice.nearestState(goal), 0.0}}, inside);
+    Oracle o{true, found.found(), std::nullopt};
+    if (found.found()) o.cost = found.cost;
+    return o;
   }
 
   RunResult finish(SteadyClock::time_point t0) {
@@ -281,7 +289,9 @@ class Simulation::Trial {
     r_.path_cost = driven_cost_;
     r_.sim_time_s = r_.trajectory.empty() ? 0.0 : r_.trajectory.back().t;
     r_.wall_time_s = msSince(t0) / 1e3;
-    runOracle();
+    r_.oracle_run = oracle_.run;
+    r_.feasible = oracle_.feasible;
+    r_.oracle_cost = oracle_.cost;
     if (log_) log_->finish();
     // The pipeline's plugins point at the map: it moves out as a whole and outlives them.
     r_.belief = std::move(pipeline_.map);
@@ -290,9 +300,10 @@ class Simulation::Trial {
 
   const Simulation& sim_;
   const SimSettings& s_;
+  AssembledPipeline truth_;  // the true map, costed: the oracle and the price of what is driven
+  Oracle oracle_;
   AssembledPipeline pipeline_;
   HybridPipeline hybrid_;
-  AssembledPipeline truth_;
   Judge judge_;
   PathFollower follower_;
   VehicleKinematics kinematics_;
