@@ -20,7 +20,7 @@ struct Scene {
   tp::TerrainMap map;
   tp::CostModel model;
 
-  explicit Scene(bool with_attitude) {
+  explicit Scene(bool with_attitude, int slope_window = 0) {
     registry.addDirectory(TP_PLUGIN_DIR);
     map = tp::generateSyntheticTerrain(tp::SyntheticTerrainParams{});
     std::vector<tp::CostTermInstance> terms;
@@ -30,6 +30,8 @@ struct Scene {
       tp::PluginContext c;
       c.params =
           tp::ParamValues::defaultsOf(registry.find(tp::PluginKind::cost_term, type)->params);
+      if (std::string(type) == "slope")
+        c.params.set("fit_window_cells", std::int64_t(slope_window));
       c.vehicle = jackal();
       c.config_dir = std::string(TP_SOURCE_DIR) + "/configs";
       t->configure(c);
@@ -47,8 +49,9 @@ void BM_CostRebuildFullMap(benchmark::State& state) {
 }
 BENCHMARK(BM_CostRebuildFullMap)->Unit(benchmark::kMillisecond);
 
+// Arg: slope's fit_window_cells (0: centred differences; 2: the default scenario's plane fit).
 void BM_CostIncremental300x300(benchmark::State& state) {
-  Scene s(false);
+  Scene s(false, int(state.range(0)));
   const tp::CellRegion region{300, 300, 600, 600};
   for (auto _ : state) {
     // What a LiDAR footprint does: new heights and labels in one region.
@@ -57,7 +60,7 @@ void BM_CostIncremental300x300(benchmark::State& state) {
     benchmark::DoNotOptimize(s.model.update(s.map));
   }
 }
-BENCHMARK(BM_CostIncremental300x300)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CostIncremental300x300)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_EdgeEvaluate1m(benchmark::State& state) {
   Scene s(true);

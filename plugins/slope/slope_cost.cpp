@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "tp/plugins/plugin_export.hpp"
 
@@ -92,14 +93,60 @@ void SlopeCost::updateCell(const FloatLayer& h, int ix, int iy, double step, Flo
   write(g2, std::isnan(h(ix, iy)) || std::isnan(g2), cost(ix, iy), lethal(ix, iy));
 }
 
+// On a whole window of known cells the plane's gradient is separable: b = sum dx h / sum dx^2
+// and c = sum dy h / sum dy^2, so per row two column sums over the window's rows (of h and of
+// dy h) and two short passes along x give it in ~4(2k+1) operations a cell, which the compiler
+// vectorises. A NaN in the window shows up in the sums: that cell, and the cells within k of
+// the border, take the general fit.
+void SlopeCost::fitRegion(const FloatLayer& h, const CellRegion& region, double step,
+                          FloatLayer& cost, FloatLayer& lethal) const {
+  const int k = window_, nx = h.nx(), ny = h.ny();
+  const double side = 2 * k + 1;
+  const float inv = float(1.0 / (side * k * (k + 1) * (2 * k + 1) / 3.0 * step));
+  const float tau = float(tau_), lethal2 = float(lethal_gradient_ * lethal_gradient_);
+  const int x0 = std::max(region.ix0, k), x1 = std::min(region.ix1, nx - k);
+  std::vector<float> column(std::size_t(std::max(0, x1 - x0 + 2 * k))),
+      moment(column.size());  // sum over dy of h, and of dy h
+  for (int iy = region.iy0; iy < region.iy1; ++iy) {
+    const bool inner = iy >= k && iy + k < ny && x0 < x1;
+    if (inner) {
+      std::fill(column.begin(), column.end(), 0.0f);
+      std::fill(moment.begin(), moment.end(), 0.0f);
+      for (int dy = -k; dy <= k; ++dy) {
+        const float* row = h.row(iy + dy) + x0 - k;
+        for (std::size_t i = 0; i < column.size(); ++i) {
+          column[i] += row[i];
+          moment[i] += float(dy) * row[i];
+        }
+      }
+      float *out = cost.row(iy), *dead = lethal.row(iy);
+      for (int ix = x0; ix < x1; ++ix) {
+        const std::size_t c = std::size_t(ix - x0 + k);
+        float bx = 0.0f, cy = 0.0f;
+        for (int dx = -k; dx <= k; ++dx) {
+          bx += float(dx) * column[c + dx];
+          cy += moment[c + dx];
+        }
+        bx *= inv, cy *= inv;
+        const float g2 = bx * bx + cy * cy;
+        out[ix] = std::min(std::sqrt(g2), tau);
+        dead[ix] = g2 > lethal2 ? 1.0f : 0.0f;
+      }
+      for (int ix = x0; ix < x1; ++ix)
+        if (std::isnan(out[ix])) fitCell(h, ix, iy, step, cost, lethal);
+    }
+    for (int ix = region.ix0; ix < region.ix1; ++ix)
+      if (!inner || ix < x0 || ix >= x1) fitCell(h, ix, iy, step, cost, lethal);
+  }
+}
+
 void SlopeCost::update(TerrainMap& map, const CellRegion& region) {
   const FloatLayer& h = map.floatLayer(layers::kElevation);
   FloatLayer& cost = map.addFloatLayer(layers::kCSlope);
   FloatLayer& lethal = map.addFloatLayer(kLethalLayer, 0.0f);
   const double step = map.geometry().resolution();
   if (fit_) {
-    for (int iy = region.iy0; iy < region.iy1; ++iy)
-      for (int ix = region.ix0; ix < region.ix1; ++ix) fitCell(h, ix, iy, step, cost, lethal);
+    fitRegion(h, region, step, cost, lethal);
     return;
   }
   const float inv2 = float(0.5 / step), tau = float(tau_);

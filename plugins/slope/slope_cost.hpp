@@ -27,6 +27,8 @@ class SlopeCost final : public CostTerm {
   // The plane fit over the known cells of the (2 window + 1)^2 window around a cell.
   void fitCell(const FloatLayer& h, int ix, int iy, double step, FloatLayer& cost,
                FloatLayer& lethal) const;
+  void fitRegion(const FloatLayer& h, const CellRegion& region, double step, FloatLayer& cost,
+                 FloatLayer& lethal) const;
   void write(double g2, bool unknown, float& cost, float& lethal) const;
 
   double tau_ = 1.0;

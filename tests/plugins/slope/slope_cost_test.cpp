@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
+#include <vector>
 
 #include "test_support.hpp"
 #include "tp/plugins/plugin_registry.hpp"
@@ -145,6 +147,38 @@ TEST_F(SlopeCostTest, ThePlaneFitAveragesOutHeightNoise) {
   EXPECT_GT(centred, 0.08);
   EXPECT_LT(fitted, 0.03);
   EXPECT_GT(centred / fitted, 5.0);
+}
+
+// Against an independent least-squares fit (Eigen's QR) of h = a + b x + c y over the known
+// cells of each window, on a rough surface with holes: interior, border and hole cells alike.
+TEST_F(SlopeCostTest, ThePlaneFitMatchesALeastSquaresReferenceEverywhere) {
+  const int k = 2, n = 48;
+  TerrainMap m = terrain(0.1, n, [](double x, double y) {
+    return 0.3 * std::sin(3.0 * x) * std::cos(2.0 * y) + 0.05 * std::sin(37.0 * x * y);
+  });
+  auto& h = m.floatLayer(layers::kElevation);
+  for (int i = 0; i < n; ++i) h((7 * i + 3) % n, (11 * i + 5) % n) = kUnknown;
+  const FloatLayer heights = h;
+  make(100.0, 1.5, k)->update(m, m.geometry().full());
+  const auto& c = m.floatLayer(layers::kCSlope);
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) {
+      if (std::isnan(heights(ix, iy))) continue;
+      std::vector<Eigen::Vector3d> rows;
+      std::vector<double> z;
+      for (int dy = -k; dy <= k; ++dy)
+        for (int dx = -k; dx <= k; ++dx) {
+          const int x = ix + dx, y = iy + dy;
+          if (x < 0 || y < 0 || x >= n || y >= n || std::isnan(heights(x, y))) continue;
+          rows.push_back({1.0, dx * 0.1, dy * 0.1});
+          z.push_back(heights(x, y));
+        }
+      Eigen::MatrixXd A(rows.size(), 3);
+      Eigen::VectorXd b(rows.size());
+      for (std::size_t i = 0; i < rows.size(); ++i) A.row(i) = rows[i], b(i) = z[i];
+      const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(b);
+      ASSERT_NEAR(c(ix, iy), std::hypot(plane(1), plane(2)), 2e-4) << ix << ", " << iy;
+    }
 }
 
 }  // namespace
