@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace tp::rrt {
 
@@ -10,7 +11,8 @@ TerrainSampler::TerrainSampler(const FloatLayer& c, const FloatLayer& lethal)
       ny_(c.ny()),
       bnx_((c.nx() + kBlock - 1) / kBlock),
       bny_((c.ny() + kBlock - 1) / kBlock),
-      blocks_(std::size_t(bnx_) * bny_) {
+      blocks_(std::size_t(bnx_) * bny_),
+      stale_(blocks_.size(), 0) {
   for (int by = 0; by < bny_; ++by)
     for (int bx = 0; bx < bnx_; ++bx) buildBlock(c, lethal, bx, by);
   buildTop();
@@ -18,12 +20,26 @@ TerrainSampler::TerrainSampler(const FloatLayer& c, const FloatLayer& lethal)
 
 void TerrainSampler::update(const FloatLayer& c, const FloatLayer& lethal,
                             const CellRegion& changed) {
+  markChanged(changed);
+  refresh(c, lethal);
+}
+
+void TerrainSampler::markChanged(const CellRegion& changed) {
   const CellRegion r = changed.intersected({0, 0, nx_, ny_});
   if (r.empty()) return;
   for (int by = r.iy0 / kBlock; by <= (r.iy1 - 1) / kBlock && by < bny_; ++by)
     for (int bx = r.ix0 / kBlock; bx <= (r.ix1 - 1) / kBlock && bx < bnx_; ++bx)
-      buildBlock(c, lethal, bx, by);
+      stale_[std::size_t(by) * bnx_ + bx] = 1;
+  any_stale_ = true;
+}
+
+void TerrainSampler::refresh(const FloatLayer& c, const FloatLayer& lethal) {
+  if (!any_stale_) return;
+  for (int by = 0; by < bny_; ++by)
+    for (int bx = 0; bx < bnx_; ++bx)
+      if (std::exchange(stale_[std::size_t(by) * bnx_ + bx], 0)) buildBlock(c, lethal, bx, by);
   buildTop();
+  any_stale_ = false;
 }
 
 void TerrainSampler::buildBlock(const FloatLayer& c, const FloatLayer& lethal, int bx, int by) {

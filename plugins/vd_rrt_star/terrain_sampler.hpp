@@ -18,6 +18,11 @@ class TerrainSampler {
   TerrainSampler(const FloatLayer& c_total, const FloatLayer& lethal);
   // Rebuilds the blocks that intersect `changed`.
   void update(const FloatLayer& c_total, const FloatLayer& lethal, const CellRegion& changed);
+  // The same in two steps: note what changed now (cheap, every map delivery), rebuild when
+  // the next plan needs to draw. A block touched by many deliveries is rebuilt once, and
+  // the tables are the same as if each delivery had rebuilt them.
+  void markChanged(const CellRegion& changed);
+  void refresh(const FloatLayer& c_total, const FloatLayer& lethal);
 
   bool empty() const { return top_.empty(); }
   // u1..u3 uniform in [0, 1).
@@ -29,6 +34,8 @@ class TerrainSampler {
 
   int nx_ = 0, ny_ = 0, bnx_ = 0, bny_ = 0;
   std::vector<AliasTable> blocks_;
+  std::vector<char> stale_;  // per block: changed since it was built
+  bool any_stale_ = false;
   AliasTable top_;
 };
 

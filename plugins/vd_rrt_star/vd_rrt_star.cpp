@@ -52,10 +52,10 @@ void VdRrtStar::configure(const PlannerContext& c) {
       rrt::TerrainSampler(c.map->floatLayer(layers::kCTotal), c.map->floatLayer(kLethalLayer));
 }
 
+// Only noted: the sampler is rebuilt when the next plan draws from it, so that a map delivery
+// costs the vehicle's tick nothing here (the planner runs only at seeds and re-seeds).
 void VdRrtStar::onMapUpdate(const std::vector<CellRegion>& changed) {
-  const FloatLayer& cost = context_.map->floatLayer(layers::kCTotal);
-  const FloatLayer& lethal = context_.map->floatLayer(kLethalLayer);
-  for (const CellRegion& r : changed) sampler_.update(cost, lethal, r);
+  for (const CellRegion& r : changed) sampler_.markChanged(r);
 }
 
 double VdRrtStar::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
@@ -160,6 +160,8 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
     result.status = *bad;
     return result;
   }
+  sampler_.refresh(context_.map->floatLayer(layers::kCTotal),
+                   context_.map->floatLayer(kLethalLayer));
   PlanBudget budget = request.budget;
   budget.start();
   Search s;

@@ -42,6 +42,29 @@ TEST(TerrainSampler, AnIncrementalUpdateDrawsExactlyAsARebuild) {
   }
 }
 
+// Deliveries only mark blocks; the rebuild waits for the next plan. Two changes noted over two
+// deliveries, the second undoing part of the first, and one refresh: the same draws as a
+// sampler built from scratch on the final layers.
+TEST(TerrainSampler, ChangesNotedOverSeveralDeliveriesRefreshToARebuild) {
+  Field f(3);
+  rrt::TerrainSampler lazy(f.cost, f.lethal);
+  const CellRegion first{10, 5, 60, 30}, second{30, 20, 90, 70};
+  for (int iy = first.iy0; iy < first.iy1; ++iy)
+    for (int ix = first.ix0; ix < first.ix1; ++ix) f.lethal(ix, iy) = 1.0f;
+  lazy.markChanged(first);
+  for (int iy = second.iy0; iy < second.iy1; ++iy)
+    for (int ix = second.ix0; ix < second.ix1; ++ix) f.lethal(ix, iy) = 0.0f, f.cost(ix, iy) = 0.5f;
+  lazy.markChanged(second);
+  lazy.refresh(f.cost, f.lethal);
+  const rrt::TerrainSampler rebuilt(f.cost, f.lethal);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double a = u(rng), b = u(rng), c = u(rng), d = u(rng);
+    ASSERT_EQ(lazy.draw(a, b, c, d), rebuilt.draw(a, b, c, d));
+  }
+}
+
 TEST(TerrainSampler, DrawsCellsInProportionToOneOverOnePlusCost) {
   FloatLayer cost(4, 1, 0.0f), lethal(4, 1, 0.0f);
   cost(1, 0) = 1.0f;    // weight 1/2
