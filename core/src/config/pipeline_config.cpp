@@ -279,6 +279,9 @@ const ParamSchema& hybridSchema() {
       integerParam("reseed_iterations", 0, 0, 1e12,
                    "iteration budget of a re-seed; 0 = the planner's own"),
       numberParam("reseed_time_s", 2.0, "s", 1e-3, 600.0, "time budget of a global re-seed"),
+      integerParam("fusion_cells_per_tick", 0, 0, 1e9,
+                   "map changes are fused into the costs this many cells a tick (bands of "
+                   "rows; the costs lag by a few ticks); 0 = a whole delivery in its tick"),
       numberParam("backtrack_m", 3.0, "m", 0.0, 100.0,
                   "when no global path leads out from the vehicle, it backs up this far along "
                   "the trail it drove and re-seeds from there; 0 = never"),

@@ -45,6 +45,7 @@ HybridParams HybridParams::from(const ParamValues& v) {
   p.repair_slice_iterations = std::uint64_t(v.integer("repair_slice_iterations"));
   p.brake_distance_m = v.number("brake_distance_m");
   p.reseed_iterations = std::uint64_t(v.integer("reseed_iterations"));
+  p.fusion_cells_per_tick = std::uint64_t(v.integer("fusion_cells_per_tick"));
   p.backtrack_m = v.number("backtrack_m");
   p.max_backtracks = int(v.integer("max_backtracks"));
   return p;
@@ -105,11 +106,7 @@ TickResult HybridPipeline::tick(double, const Pose2& vehicle,
                                 const std::vector<MapChange>& changes) {
   const auto t0 = Clock::now();
   TickResult r;
-  std::vector<CellRegion> changed;
-  if (!changes.empty()) {
-    for (const MapChange& c : changes) p_->map->markDirty(c.layer, c.region);
-    changed = distinctRegions(applyMapChanges(*p_, &r.timing_ms));
-  }
+  const std::vector<CellRegion> changed = fuse(changes, r);
   if (!stopped_) {
     trail_.observe(vehicle);
     advance(vehicle);
@@ -127,6 +124,33 @@ TickResult HybridPipeline::tick(double, const Pose2& vehicle,
   }
   r.timing_ms["total"] = msSince(t0);
   return r;
+}
+
+// A map delivery is fused into the costs in shares of fusion_cells_per_tick cells (bands of
+// rows), one share a tick, so that no tick carries a whole delivery (a LiDAR sweep changes
+// ~10^5 cells); the costs lag the map by a few ticks, which at 1 m/s is centimetres.
+std::vector<CellRegion> HybridPipeline::fuse(const std::vector<MapChange>& changes, TickResult& r) {
+  const std::uint64_t share = params_.fusion_cells_per_tick;
+  for (const MapChange& c : changes) {
+    if (c.region.empty()) continue;
+    const int rows =
+        share ? int(std::min<std::uint64_t>(std::max<std::uint64_t>(1, share / c.region.width()),
+                                            std::uint64_t(c.region.height())))
+              : c.region.height();
+    for (int y = c.region.iy0; y < c.region.iy1; y += rows)
+      unfused_.push_back(
+          {c.layer, {c.region.ix0, y, c.region.ix1, std::min(c.region.iy1, y + rows)}});
+  }
+  if (unfused_.empty()) return {};
+  std::uint64_t taken = 0;
+  while (!unfused_.empty()) {
+    const auto cells = std::uint64_t(unfused_.front().region.cellCount());
+    if (share && taken > 0 && taken + cells > share) break;
+    p_->map->markDirty(unfused_.front().layer, unfused_.front().region);
+    taken += cells;
+    unfused_.pop_front();
+  }
+  return distinctRegions(applyMapChanges(*p_, &r.timing_ms));
 }
 
 void HybridPipeline::commit(Path path) {

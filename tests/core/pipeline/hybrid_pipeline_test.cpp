@@ -312,6 +312,30 @@ TEST(HybridPipeline, WithoutBacktrackingAVehicleInAPocketStops) {
   EXPECT_THAT(r.status.message, HasSubstr("no repair and no global path"));
 }
 
+// A delivery fused in shares of 5000 cells a tick: part of it after the first tick, all of it
+// after enough ticks, and then the cost layers are those of a whole fusion, bit for bit.
+TEST(HybridPipeline, AMapDeliveryFusedInSharesEndsAsAWholeFusion) {
+  World sliced(config()), whole(config());
+  HybridParams shares = kParams;
+  shares.fusion_cells_per_tick = 5000;
+  HybridPipeline hs(sliced.p, shares), hw(whole.p, kParams);
+  ASSERT_EQ(hs.start(kStart, kGoal).action, HybridAction::seeded);
+  ASSERT_EQ(hw.start(kStart, kGoal).action, HybridAction::seeded);
+  // A gentle ridge over 24 m x 6 m, far from the path: 14 400 cells of new elevation.
+  const auto ridge = [](double x, double y) {
+    return x > 8.0 && x < 32.0 && y > 17.0 && y < 23.0 ? float(0.05 * (x - 8.0)) : NAN;
+  };
+  hw.tick(0.01, kStart, {whole.fill(layers::kElevation, ridge)});
+  const FloatLayer& want = whole.p.map->floatLayer(layers::kCTotal);
+  const FloatLayer& got = sliced.p.map->floatLayer(layers::kCTotal);
+  hs.tick(0.01, kStart, {sliced.fill(layers::kElevation, ridge)});
+  EXPECT_NE(got.data(), want.data());  // a share of it only
+  for (int k = 2; k <= 4; ++k) hs.tick(0.01 * k, kStart, {});
+  EXPECT_EQ(got.data(), want.data());
+  EXPECT_EQ(sliced.p.map->floatLayer(kLethalLayer).data(),
+            whole.p.map->floatLayer(kLethalLayer).data());
+}
+
 TEST(HybridPipeline, ACostRiseAboveEpsilonTriggersARepairWithoutAnyLethalCell) {
   World w(config());
   HybridPipeline h(w.p, kParams);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ struct HybridParams {
   std::uint64_t repair_slice_iterations = 0;  // ... and in the repairer's iterations (0: none)
   double brake_distance_m = 3.0;        // a blockage closer than this is repaired within the tick
   std::uint64_t reseed_iterations = 0;  // iteration budget of a re-seed (0: the planner's own)
+  std::uint64_t fusion_cells_per_tick = 0;  // cells of map changes fused per tick (0: all)
   double backtrack_m = 3.0;  // no re-seed from the vehicle: back up this far along its trail
   int max_backtracks = 3;    // ... at most this often in a run
   static HybridParams from(const ParamValues& values);
@@ -87,6 +89,7 @@ class HybridPipeline {
     CellRegion cells;       // what it and its footprint may touch
     std::string blocked;    // why it is not admissible now; empty when it is
   };
+  std::vector<CellRegion> fuse(const std::vector<MapChange>& changes, TickResult& r);
   void commit(Path path);
   void reprice(std::size_t first, std::size_t last);
   void recheck(const std::vector<CellRegion>& changed);
@@ -113,6 +116,7 @@ class HybridPipeline {
   bool stopped_ = false;
   double repair_spent_ms_ = -1.0;  // >= 0 while a repair goes on over several ticks
   DrivenTrail trail_;
+  std::deque<MapChange> unfused_;  // map changes waiting for their tick's share of fusion
   int backtracks_ = 0;
 };
 
