@@ -55,7 +55,8 @@ hybrid:
   repair_slice_s: 0.05      # ... and the clock only as a fail-safe, so that a loaded machine gives the same run
   reseed_iterations: 15000  # a re-seed while driving: VD-RRT* for ~1 s instead of the seed's 40k
   reseed_time_s: 30.0       # generous: VD-RRT*'s iteration budget ends a re-seed, not the clock
-  fusion_cells_per_tick: 20000   # a delivery (~10^5 changed cells) is fused over a few ticks
+  fusion_cells_per_tick: 0  # a delivery (~1.7e5 cells) in its tick; 20000 spreads it over ~9 ticks
+                            # (tick p99 4.5 ms) but drove 166 m in one trial: see docs/performance.md
 prior:                      # what the planner knows at the start
   resolution_m: 2.0         # a 2 m survey DEM and soil map
   obstacle_fraction: 0.5    # half the obstacles are known; the rest are discovered

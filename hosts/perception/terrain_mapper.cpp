@@ -475,7 +475,6 @@ void TerrainMapper::report(const char* layer, CellSet& cells, std::int64_t& coun
   count = std::int64_t(cells.size());
   if (cells.empty()) return;
   const int tile = params_.region_tile_cells;
-  const std::size_t first = changes.size();
   if (tile == 0) {
     changes.push_back({layer, cells.bounds()});
   } else {
@@ -486,7 +485,6 @@ void TerrainMapper::report(const char* layer, CellSet& cells, std::int64_t& coun
     }
     for (const auto& [key, region] : tiles) changes.push_back({layer, region});
   }
-  for (std::size_t i = first; i < changes.size(); ++i) belief_.markDirty(layer, changes[i].region);
   cells.clear();
 }
 

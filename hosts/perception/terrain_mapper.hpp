@@ -30,10 +30,11 @@ namespace tp::perception {
 // (ground) and the OctoMap (obstacles), and what changed is written into the planner's belief
 // map in place. integrate() and observeSoil() return, per layer, the bounding box of the cells
 // whose written value changed (elevation by more than elevation_update_threshold_m, occupancy
-// when its value changed, soil when its label changed), mark the same boxes dirty in the
-// belief, and leave every other cell bit-for-bit as it was. One box per layer by default:
-// TerrainMap keeps one dirty rectangle per layer and unites whatever it is given; with
-// region_tile_cells > 0 the changes come as one box per tile instead (see README.md).
+// when its value changed, soil when its label changed), and leave every other cell
+// bit-for-bit as it was. They do not mark the belief dirty: the host hands the changes to the
+// planner (HybridPipeline::tick), which marks them when it fuses them, possibly over ticks. One box
+// per layer by default: TerrainMap keeps one dirty rectangle per layer and unites whatever it is
+// given; with region_tile_cells > 0 the changes come as one box per tile instead (see README.md).
 //
 // Ground and elevation: GroundModel tells which mosaic cells are ground (not an obstacle's
 // face) from their neighbours; the belief's elevation is the mosaic there, the ground around

@@ -358,7 +358,9 @@ TEST(TerrainMapper, ReturnedRegionsAreExactlyTheBoundingBoxOfWhatChanged) {
     for (const char* name : {layers::kElevation, layers::kOccupancy}) {
       const CellRegion changed = diff(layer(before, name), layer(belief, name));
       EXPECT_EQ(regionOf(changes, name), changed) << name << " scan " << i;
-      EXPECT_EQ(belief.dirty(name), changed) << name << " scan " << i;
+      // Marking them dirty is for whoever hands the changes to the planner (it may fuse them
+      // over several ticks).
+      EXPECT_TRUE(belief.dirty(name).empty()) << name << " scan " << i;
     }
     for (const MapChange& c : changes) EXPECT_FALSE(c.region.empty());
     EXPECT_EQ(belief.labelLayer(layers::kSoilLabel).data(),
@@ -520,6 +522,7 @@ TEST(TerrainMapper, TiledRegionsCoverTheSameCellsAsOneBox) {
 TEST(TerrainMapper, SoilObservationsAreFusedByMajority) {
   TerrainMap belief = prior(50, 40, 0.0f, 0.0f);
   TerrainMapper mapper(belief, everyScan());
+  belief.clearDirty(layers::kSoilLabel);
   LabelLayer& soil = belief.labelLayer(layers::kSoilLabel);
   // One confused observation ties with the prior and changes nothing.
   EXPECT_TRUE(mapper.observeSoil({{{5, 6}, 2}}).empty());
@@ -528,7 +531,7 @@ TEST(TerrainMapper, SoilObservationsAreFusedByMajority) {
   ASSERT_EQ(changes.size(), 1u);
   EXPECT_EQ(changes[0].layer, layers::kSoilLabel);
   EXPECT_EQ(changes[0].region, (CellRegion{5, 6, 31, 21}));
-  EXPECT_EQ(belief.dirty(layers::kSoilLabel), (CellRegion{5, 6, 31, 21}));
+  EXPECT_TRUE(belief.dirty(layers::kSoilLabel).empty());
   EXPECT_EQ(soil(5, 6), 2);
   EXPECT_EQ(soil(30, 20), 1);
   EXPECT_EQ(soil(6, 6), 0);
