@@ -1,4 +1,6 @@
 add_subdirectory(common)
 add_subdirectory(perception)
 add_subdirectory(sim)
+add_subdirectory(viewer)
+add_subdirectory(bench)
 add_subdirectory(tplan)

@@ -32,6 +32,8 @@ get_property(TP_PLUGIN_TEST_LIBRARIES GLOBAL PROPERTY TP_PLUGIN_TEST_LIBRARIES)
 # tp_sim: the shipped configs carry the simulator's sections (sim_settings.hpp).
 tp_add_test_binary(tp_plugin_tests plugins ${TP_PLUGIN_TEST_LIBRARIES} tp_ompl tp_sim)
 tp_add_test_binary(tp_host_tests hosts/ tp_host_common)
+tp_add_test_binary(tp_bench_host_tests hosts/bench tp_benchmark tp_sim)
+tp_add_test_binary(tp_viewer_tests hosts/viewer tp_viewer tp_sim)
 # The simulator's and the perception's parts, one binary each (hosts/sim/*, hosts/perception).
 foreach(part IN ITEMS sim/world sim/lidar perception sim)
   string(REPLACE "/" "_" lib "tp_${part}")

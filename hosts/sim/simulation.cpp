@@ -245,8 +245,18 @@ class Simulation::Trial {
     if (res.action == HybridAction::repaired) ++r_.repairs;
     if (res.action == HybridAction::reseeded) ++r_.reseeds;
     if (!res.repair_failure.empty()) ++r_.repair_failures[res.repair_failure];
-    if (res.path_changed || res.action == HybridAction::seeded)
-      r_.plans.push_back({t, toString(res.action), res.trigger, hybrid_.committed()});
+    if (auto ms = res.timing_ms.find("repair"); ms != res.timing_ms.end()) {
+      repair_ms_ += ms->second;
+      if (auto e = res.stats.find("expansions"); e != res.stats.end()) expansions_ += e->second;
+    }
+    if (res.path_changed || res.action == HybridAction::seeded) {
+      PlanSnapshot snap{t, toString(res.action), res.trigger, hybrid_.committed(), {}, {}};
+      if (res.action == HybridAction::repaired)
+        snap.repair_ms = repair_ms_, snap.expansions = expansions_;
+      r_.plans.push_back(std::move(snap));
+    }
+    // A repair goes on while the tick says `repairing`; anything else ends it.
+    if (res.action != HybridAction::repairing) repair_ms_ = expansions_ = 0.0;
   }
 
   void startLog(const RunOptions& options) {
@@ -317,6 +327,7 @@ class Simulation::Trial {
   inline static const std::vector<MapChange> kNoChanges;
   std::optional<double> driven_cost_ = 0.0;
   double lidar_ms_ = 0, mapping_ms_ = 0;
+  double repair_ms_ = 0, expansions_ = 0;  // of the repair going on, over its ticks
   RunResult r_;
 };
 

@@ -35,6 +35,9 @@ struct PlanSnapshot {
   std::string action;  // "seeded", "repaired", "reseeded"
   std::string trigger;
   Path path;
+  // A repair's own figures, summed over the ticks it was sliced across (none for a seed):
+  // wall time of the repairer, and the vertices it expanded.
+  std::optional<double> repair_ms, expansions;
 };
 
 // What a closed-loop trial produced (summary.json; docs/simulation.md).

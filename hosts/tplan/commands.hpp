@@ -26,5 +26,9 @@ Action addPrimitivesCommand(CLI::App& app);
 Action addCostmapCommand(CLI::App& app);
 Action addPlanCommand(CLI::App& app);
 Action addBenchRepairCommand(CLI::App& app);
+Action addViewCommand(CLI::App& app);
+Action addExportHtmlCommand(CLI::App& app);
+Action addBenchCommand(CLI::App& app);
+Action addBenchMergeCommand(CLI::App& app);
 
 }  // namespace tp::cli

@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
       {"costmap", addCostmapCommand(app)},
       {"plan", addPlanCommand(app)},
       {"bench-repair", addBenchRepairCommand(app)},
+      {"view", addViewCommand(app)},
+      {"export-html", addExportHtmlCommand(app)},
+      {"bench", addBenchCommand(app)},
+      {"bench-merge", addBenchMergeCommand(app)},
   };
   try {
     app.parse(argc, argv);

@@ -12,6 +12,7 @@
 #include "pose_option.hpp"
 #include "run_figures.hpp"
 #include "run_summary.hpp"
+#include "run_view_data.hpp"
 #include "simulation.hpp"
 
 namespace tp::cli {
@@ -83,6 +84,7 @@ Action addRunCommand(CLI::App& app) {
       std::ofstream(out.path("summary.json")) << summary.dump(2) << "\n";
       sim::writeTrajectoryCsv(r, out.path("trajectory.csv"));
       sim::writeRunFigures(sim, r, out.staging());
+      viewer::writeRunViewData(sim, r, config.vehicle, out.staging());
       out.commit();
     }
     std::cout << summary.dump(2) << "\n";

@@ -156,6 +156,17 @@ TEST(Simulation, AnObstacleHiddenFromThePriorIsFoundAndAvoided) {
     seed_closest = std::min(seed_closest, (q.pose.position() - post).norm());
   EXPECT_LT(seed_closest, kRadius);  // the seed did not know
   EXPECT_GE(r.repairs + r.reseeds, 1);
+  // A repair carries its own figures, summed over its slices; a seed does not.
+  EXPECT_FALSE(r.plans.front().repair_ms);
+  int repaired = 0;
+  for (const PlanSnapshot& p : r.plans)
+    if (p.action == "repaired") {
+      ++repaired;
+      ASSERT_TRUE(p.repair_ms && p.expansions);
+      EXPECT_GT(*p.repair_ms, 0.0);
+      EXPECT_GE(*p.expansions, 1.0);
+    }
+  EXPECT_EQ(repaired, r.repairs);
   double closest = INFINITY;
   for (const auto& s : r.trajectory) closest = std::min(closest, (s.pose.position() - post).norm());
   EXPECT_GT(closest, kRadius + 0.2);  // clear by about the Jackal's half width

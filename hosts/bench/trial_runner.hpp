@@ -1,0 +1,28 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "bench_config.hpp"
+#include "trial_list.hpp"
+#include "trial_row.hpp"
+
+namespace tp::bench {
+
+// The trial `key` names: its map, its pair (drawn on the map's truth unless `poses` are
+// given, as the parent passes them to its workers) and its sensors' seed.
+TrialSpec trialFor(const BenchConfig& bench, const TrialKey& key, const PluginRegistry& registry,
+                   const std::optional<PosePair>& poses = std::nullopt);
+
+// One trial closed loop through the simulator, in this process. With `run_dir` (which must
+// exist) it also writes the run's summary.json and trajectory.csv there, as `tplan run --out`
+// does.
+TrialRow runTrial(const BenchConfig& bench, const TrialSpec& trial, const PluginRegistry& registry,
+                  const std::string& commit, const std::filesystem::path& run_dir = {});
+
+// "x,y,yaw,x,y,yaw" with every double exact, and back (InputError when malformed).
+std::string posesText(const PosePair& p);
+PosePair parsePoses(const std::string& text);
+
+}  // namespace tp::bench

@@ -1,0 +1,16 @@
+# Writes OUT, a C++ source defining tp::viewer::viewerPage() as the text of IN (a raw string
+# literal), for `cmake -DIN=... -DOUT=... -P EmbedPage.cmake`.
+file(READ "${IN}" page)
+set(delimiter "tpviewpage")
+string(FIND "${page}" ")${delimiter}\"" clash)
+if(NOT clash EQUAL -1)
+  message(FATAL_ERROR "${IN} contains the raw-string delimiter )${delimiter}\"")
+endif()
+set(text "// Generated from ${IN} by EmbedPage.cmake; do not edit.\n")
+string(APPEND text "#include \"viewer_page.hpp\"\n\nnamespace tp::viewer {\n\n")
+string(APPEND text "std::string_view viewerPage() {\n  static constexpr char kPage[] = R\"${delimiter}(")
+string(APPEND text "${page}")
+string(APPEND text ")${delimiter}\";\n  return {kPage, sizeof kPage - 1};\n}\n\n}  // namespace tp::viewer\n")
+file(WRITE "${OUT}.tmp" "${text}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUT}.tmp")
