@@ -69,11 +69,10 @@ std::optional<Primitive> DrivenTrail::backtrack(const Pose2& vehicle, double dis
   return motion;
 }
 
-void DrivenTrail::cutBack(const Pose2& vehicle, double distance_m) {
-  const auto motion = backtrack(vehicle, distance_m);
-  if (!motion) return;
+void DrivenTrail::cutBackTo(const Primitive& motion) {
+  if (knots_.empty()) return;
   // The motion ends on a knot (within rounding): keep the trail up to it.
-  const Eigen::Vector2d end = primitiveEnd(*motion).position();
+  const Eigen::Vector2d end = primitiveEnd(motion).position();
   auto reached = knots_.begin();
   for (auto k = knots_.begin(); k != knots_.end(); ++k)
     if ((k->pose.position() - end).norm() < (reached->pose.position() - end).norm()) reached = k;

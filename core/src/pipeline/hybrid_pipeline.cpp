@@ -365,7 +365,7 @@ bool HybridPipeline::backtrack(const Pose2& vehicle, TickResult& r) {
   const PlanResult plan = planFrom(primitiveEnd(*back), /*first=*/false);
   if (!plan.status.ok()) return false;
   ++backtracks_;
-  trail_.cutBack(vehicle, params_.backtrack_m);
+  trail_.cutBackTo(*back);
   r.trigger += r.trigger.empty() ? "backtrack" : "; backtrack";
   return adopt(plan.path, vehicle, r, samplePrimitive(*back, kLeadInStep));
 }

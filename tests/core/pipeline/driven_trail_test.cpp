@@ -86,7 +86,9 @@ TEST(DrivenTrail, KeepsAboutItsLengthAndRefusesABacktrackItHasNoTrailFor) {
 TEST(DrivenTrail, AfterACutTheTrailGrowsOnFromWhereTheBacktrackEnds) {
   DrivenTrail trail(10.0);
   const Pose2 end = drive(trail, {0, 0, 0}, 0.0, 6.0);
-  trail.cutBack(end, 2.0);
+  const auto back2 = trail.backtrack(end, 2.0);
+  ASSERT_TRUE(back2);
+  trail.cutBackTo(*back2);
   EXPECT_NEAR(trail.length(), 4.0, 0.2);
   // The vehicle backs up to x ~ 4, then drives on to the north-east.
   const Pose2 turned = drive(trail, {4.0, 0.0, 0.0}, 0.5, 1.0);

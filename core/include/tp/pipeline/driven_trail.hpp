@@ -29,9 +29,9 @@ class DrivenTrail {
   // half of it, else none): one arc per knot, each tangent to the pose it leaves and through
   // the next knot back, so the primitive is exact and stays within millimetres of the trail.
   std::optional<Primitive> backtrack(const Pose2& vehicle, double distance_m) const;
-  // Forgets the trail beyond the knot where backtrack(vehicle, distance_m) ends: the vehicle
+  // Forgets the trail beyond the knot where `motion` (a backtrack() result) ends: the vehicle
   // is going back there, and the trail goes on growing from it.
-  void cutBack(const Pose2& vehicle, double distance_m);
+  void cutBackTo(const Primitive& motion);
 
  private:
   struct Knot {
