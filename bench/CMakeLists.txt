@@ -17,3 +17,6 @@ endif()
 if(TARGET tp_perception)  # bench/mapping_bench.cpp: LiDAR scans into the belief map
   target_link_libraries(tp_bench PRIVATE tp_perception)
 endif()
+if(TARGET tp_sim)  # the benches that load configs/default.yaml need the simulator's sections
+  target_link_libraries(tp_bench PRIVATE tp_sim)
+endif()

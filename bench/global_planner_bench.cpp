@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 
+#include "sim_settings.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
 
 namespace {
@@ -17,8 +18,8 @@ struct World {
   World() {
     tp::PluginRegistry registry;
     registry.addDirectory(TP_PLUGIN_DIR);
-    const auto config =
-        tp::loadPipelineConfig(std::string(TP_SOURCE_DIR) + "/configs/default.yaml", registry);
+    const auto config = tp::loadPipelineConfig(std::string(TP_SOURCE_DIR) + "/configs/default.yaml",
+                                               registry, tp::sim::simSections());
     p = tp::assemblePipeline(config, registry);
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(2.0, 100.0), yaw(-M_PI, M_PI);

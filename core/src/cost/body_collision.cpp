@@ -10,6 +10,10 @@ struct BodyCollisionChecker::Impl {
   std::shared_ptr<octomap::OcTree> tree;
   std::shared_ptr<fcl::OcTreed> fcl_tree;
   std::shared_ptr<fcl::Boxd> body;
+  // Which cells the tree holds as occupied, so that an update touches the tree only where the
+  // occupancy crossed 0.5: a map delivery re-reads a box of ~1e5 cells of which a handful change,
+  // and an octree search per cell cost ~10 ms.
+  std::vector<std::uint8_t> occupied;
 
   // Voxel centres sit at (k + 1/2) * resolution in octomap's frame, exactly as our cell
   // centres do relative to the map origin, so cell (ix, iy) is voxel (ix, iy, 0).
@@ -31,23 +35,31 @@ BodyCollisionChecker::BodyCollisionChecker(double length, double width, const Gr
   impl_->tree = std::make_shared<octomap::OcTree>(g.resolution());
   // Half a cell high, centred in the voxel layer: the 2-D test embedded in 3-D.
   impl_->body = std::make_shared<fcl::Boxd>(length, width, 0.5 * g.resolution());
+  impl_->occupied.assign(std::size_t(g.nx()) * std::size_t(g.ny()), 0);
   impl_->rewrap();
 }
 
 void BodyCollisionChecker::updateObstacles(const FloatLayer& occupancy, const CellRegion& region) {
-  octomap::OcTree& t = *impl_->tree;
+  std::vector<std::pair<CellIndex, bool>> flips;  // cells whose occupancy crossed 0.5
+  const int nx = impl_->geometry.nx();
   for (int iy = region.iy0; iy < region.iy1; ++iy)
     for (int ix = region.ix0; ix < region.ix1; ++ix) {
-      const octomap::OcTreeKey key = t.coordToKey(impl_->cellPoint(ix, iy));
-      // Free cells are set to the clamped free value, not deleted: FCL treats both as free, and
-      // octomap's deleteNode leaves inner nodes inconsistent under lazy evaluation.
       const bool occupied = occupancy(ix, iy) > 0.5f;
-      if (occupied || t.search(key))
-        t.setNodeValue(key, occupied ? t.getClampingThresMaxLog() : t.getClampingThresMinLog(),
-                       true);
+      std::uint8_t& held = impl_->occupied[std::size_t(iy) * nx + ix];
+      if (occupied != bool(held)) held = occupied, flips.push_back({{ix, iy}, occupied});
     }
-  t.updateInnerOccupancy();  // lazy updates above leave the inner nodes for one pass here
-  impl_->rewrap();           // FCL caches the tree's bounds
+  if (flips.empty()) return;
+  octomap::OcTree& t = *impl_->tree;
+  // A few flips update their paths to the root; many (the first load) are set lazily and the
+  // inner nodes fixed in one pass over the whole tree, which costs ~1 ms per 1e4 leaves.
+  const bool lazy = flips.size() > 1024;
+  for (const auto& [c, occupied] : flips)
+    // Freed cells are set to the clamped free value, not deleted: FCL treats both as free, and
+    // octomap's deleteNode leaves inner nodes inconsistent under lazy evaluation.
+    t.setNodeValue(t.coordToKey(impl_->cellPoint(c.ix, c.iy)),
+                   occupied ? t.getClampingThresMaxLog() : t.getClampingThresMinLog(), lazy);
+  if (lazy) t.updateInnerOccupancy();
+  impl_->rewrap();  // FCL caches the tree's bounds
 }
 
 bool BodyCollisionChecker::collides(const Pose2& pose) const {

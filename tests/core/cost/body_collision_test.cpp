@@ -55,6 +55,39 @@ TEST(BodyCollision, ObstaclesCanBeClearedAgain) {
   EXPECT_EQ(fcl.occupiedVoxels(), 0u);
 }
 
+// A checker kept up to date through many small region updates (the incremental path) answers
+// like one built from scratch on the final occupancy (the bulk path of the first load).
+TEST(BodyCollision, IncrementalUpdatesAgreeWithAFreshChecker) {
+  const GridGeometry g({-5.0, 2.0}, 0.1, 200, 150);
+  FloatLayer occupancy(200, 150, 0.0f);
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (float& v : occupancy.data()) v = u(rng) < 0.05 ? 1.0f : 0.0f;  // ~1500: the bulk path
+  BodyCollisionChecker kept(0.5, 0.35, g);
+  kept.updateObstacles(occupancy, g.full());
+  for (int round = 0; round < 30; ++round) {
+    const int ix0 = int(u(rng) * 180), iy0 = int(u(rng) * 130);
+    const CellRegion box{ix0, iy0, ix0 + 1 + int(u(rng) * 20), iy0 + 1 + int(u(rng) * 20)};
+    for (int iy = box.iy0; iy < box.iy1; ++iy)
+      for (int ix = box.ix0; ix < box.ix1; ++ix)
+        if (u(rng) < 0.2) occupancy(ix, iy) = occupancy(ix, iy) > 0.5f ? 0.0f : 1.0f;
+    kept.updateObstacles(occupancy, box);
+  }
+  BodyCollisionChecker fresh(0.5, 0.35, g);
+  fresh.updateObstacles(occupancy, g.full());
+  EXPECT_EQ(kept.occupiedVoxels(), fresh.occupiedVoxels());
+  int hits = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Pose2 p{g.origin().x() + 20.0 * u(rng), g.origin().y() + 15.0 * u(rng),
+                  -M_PI + 2 * M_PI * u(rng)};
+    const bool expect = fresh.collides(p);
+    hits += expect;
+    ASSERT_EQ(kept.collides(p), expect) << p.x << " " << p.y << " " << p.yaw;
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_LT(hits, 2700);
+}
+
 TEST(FootprintTable, NeverMissesACellTheBodyTouches) {
   const double res = 0.1;
   const FootprintTable table(0.5, 0.35, res);
