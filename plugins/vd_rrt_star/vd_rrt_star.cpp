@@ -125,12 +125,13 @@ namespace {
 
 double euclid(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-// The edge from `from` to `to`, priced; nullopt when it cannot be driven.
+// The edge from `from` to `to`, priced; nullopt when it cannot be driven or (the parent and
+// rewiring tests, which want only edges cheaper than `cost_limit`) costs at least the limit.
 std::optional<std::pair<Primitive, double>> connect(const PlannerContext& c, const Pose2& from,
-                                                    const Pose2& to) {
+                                                    const Pose2& to, double cost_limit = INFINITY) {
   auto p = c.primitives->steer(from, to);
   if (!p) return std::nullopt;
-  const EdgeEvaluation e = c.evaluator->evaluate(*p);
+  const EdgeEvaluation e = c.evaluator->evaluate(*p, cost_limit);
   if (!e.admissible) return std::nullopt;
   return std::make_pair(std::move(*p), e.cost);
 }
@@ -213,8 +214,9 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
     double best_cost = to_goal ? s.best : INFINITY;
     for (const auto& [bound, c] : order) {
       if (bound >= best_cost) break;
-      auto e = c == near && from_nearest ? std::move(from_nearest)
-                                         : connect(context_, s.tree[c].pose, q);
+      auto e = c == near && from_nearest
+                   ? std::move(from_nearest)
+                   : connect(context_, s.tree[c].pose, q, best_cost - s.tree[c].cost);
       if (e && s.tree[c].cost + e->second < best_cost)
         best_cost = s.tree[c].cost + e->second, parent = c, best_edge = std::move(e);
     }
@@ -237,7 +239,8 @@ PlanResult VdRrtStar::plan(const PlanRequest& request) {
                     context_.primitives->distance(s.tree[added].pose, s.tree[c].pose) >=
                 s.tree[c].cost)
           continue;
-        auto e = connect(context_, s.tree[added].pose, s.tree[c].pose);
+        auto e = connect(context_, s.tree[added].pose, s.tree[c].pose,
+                         s.tree[c].cost - s.tree[added].cost);
         if (e && s.tree[added].cost + e->second < s.tree[c].cost)
           s.tree.reparent(c, added, std::move(e->first), e->second);
       }

@@ -5,9 +5,9 @@
 // every change to a header a plugin compiles against (the four interfaces, ParamSchema,
 // TerrainMap, the contexts).
 #ifndef TP_PLUGIN_INTERFACE_VERSION
-#define TP_PLUGIN_INTERFACE_VERSION 3
+#define TP_PLUGIN_INTERFACE_VERSION 4
 #endif
 
 namespace tp {
-inline constexpr int kInterfaceVersion = 3;
+inline constexpr int kInterfaceVersion = 4;
 }  // namespace tp

@@ -9,6 +9,15 @@
 
 namespace tp {
 
+namespace {
+
+void overLimit(EdgeEvaluation& out, double s) {
+  out.admissible = false, out.over_limit = true, out.check = "cost_limit";
+  out.reason = "J exceeds the cost limit", out.at_s = s;
+}
+
+}  // namespace
+
 EdgeEvaluator::EdgeEvaluator(const TerrainMap& map, const CostModel& model, const Vehicle& v,
                              EdgeEvaluatorParams params)
     : map_(&map), model_(&model), params_(params), unknown_cost_(model.fusion().unknown_cost) {
@@ -125,8 +134,14 @@ bool EdgeEvaluator::bodyTouches(const Pose2& p, CellIndex cell) const {
                                  0.5 * g.resolution());
 }
 
+bool EdgeEvaluator::CostLimit::exceeded(double cost_so_far, double s) const {
+  // The sum so far and the length to go are formed in another order than J's own sum: the
+  // margin keeps an edge whose J lands within rounding of the limit on the exact path.
+  return cost_so_far + (length - s) > limit * (1.0 + 1e-12) + 1e-12;
+}
+
 void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
-                                     EdgeEvaluation& out) const {
+                                     const CostLimit& limit, EdgeEvaluation& out) const {
   const double len = std::abs(seg.length), sign = seg.length < 0 ? -1.0 : 1.0;
   thread_local std::vector<double> cuts;
   cuts.assign({0.0, len});
@@ -160,12 +175,13 @@ void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment&
     }
     if (!out.admissible) return;
     out.cost += h * rasterIntegrand(c);
+    if (limit.exceeded(out.cost, s0 + b)) return overLimit(out, s0 + b);
   }
-  if (out.admissible && !pose_terms_.empty()) integratePoseTerms(arc, len, sign, s0, out);
+  if (out.admissible && !pose_terms_.empty()) integratePoseTerms(arc, len, sign, s0, limit, out);
 }
 
 void EdgeEvaluator::integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,
-                                       EdgeEvaluation& out) const {
+                                       const CostLimit& limit, EdgeEvaluation& out) const {
   // Pose terms kink where a wheel contact crosses a cell, not where the centre does, so they get
   // their own partition: pieces of at most one cell, m-point Gauss-Legendre on each. Node k of
   // every piece lies on an evenly spaced sequence, so each sequence is stepped by rotation; the
@@ -176,19 +192,33 @@ void EdgeEvaluator::integratePoseTerms(const ArcMotion& arc, double len, double 
   steps.clear();
   for (double node : gl_nodes_)
     steps.emplace_back(arc.start(), arc.curvature(), sign * h * node, sign * h);
-  for (int i = 0; i < pieces && out.admissible; ++i)
+  for (int i = 0; i < pieces && out.admissible; ++i) {
     for (std::size_t k = 0; k < steps.size(); ++k, steps[k - 1].next()) {
       const double t = h * (i + gl_nodes_[k]);
       out.cost += h * gl_weights_[k] * poseIntegrand(steps[k].pose(), out, s0 + t);
     }
+    // The raster part of this segment is in already: what is left is the later segments'.
+    if (out.admissible && limit.exceeded(out.cost, s0 + len))
+      return overLimit(out, s0 + h * (i + 1));
+  }
 }
 
 EdgeEvaluation EdgeEvaluator::evaluate(const Primitive& primitive) const {
+  return evaluate(primitive, INFINITY);
+}
+
+EdgeEvaluation EdgeEvaluator::evaluate(const Primitive& primitive, double cost_limit) const {
   EdgeEvaluation out;
+  const CostLimit limit{cost_limit, primitive.length()};
+  if (limit.exceeded(0.0, 0.0)) {
+    overLimit(out, 0.0);
+    out.length = limit.length, out.cost = INFINITY;
+    return out;
+  }
   Pose2 p = primitive.start;
   double s = 0.0;
   for (const auto& seg : primitive.segments) {
-    integrateSegment(p, seg, s, out);
+    integrateSegment(p, seg, s, limit, out);
     if (!out.admissible) break;
     s += std::abs(seg.length);
     p = advanceAlongArc(p, seg.curvature, seg.length);

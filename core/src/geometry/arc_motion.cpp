@@ -20,6 +20,8 @@ ArcMotion::ArcMotion(const Pose2& start, double kappa)
     : start_(start), kappa_(kappa), sin0_(std::sin(start.yaw)), cos0_(std::cos(start.yaw)) {}
 
 Pose2 ArcMotion::at(double u) const {
+  // A straight line needs no trigonometry: what advanceAlongArc computes, bit for bit.
+  if (kappa_ == 0.0) return {start_.x + u * cos0_, start_.y + u * sin0_, start_.yaw + kappa_ * u};
   const double dtheta = kappa_ * u;
   if (std::abs(dtheta) < 1e-9) return advanceAlongArc(start_, kappa_, u);
   const double theta = start_.yaw + dtheta;
@@ -41,9 +43,11 @@ ArcStepper::ArcStepper(const Pose2& start, double kappa, double u0, double du)
       straight_(kappa == 0.0) {}
 
 OrientedPose ArcStepper::pose() const {
+  if (straight_)
+    return {{start_.x + u_ * cos0_, start_.y + u_ * sin0_, start_.yaw + kappa_ * u_}, cos_, sin_};
   const double dtheta = kappa_ * u_;
   // The same small-turn switch as advanceAlongArc: (sin - sin0) / kappa cancels below it.
-  if (straight_ || std::abs(dtheta) < 1e-9) {
+  if (std::abs(dtheta) < 1e-9) {
     const Pose2 p = advanceAlongArc(start_, kappa_, u_);
     return {p, cos_, sin_};
   }

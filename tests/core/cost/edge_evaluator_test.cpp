@@ -230,6 +230,60 @@ TEST_F(EdgeEvaluatorTest, LethalTerrainAndSteepGroundAreRejected) {
   ASSERT_TRUE(up.cell.has_value() || up.check == "attitude");
 }
 
+// evaluate(p, limit) is evaluate(p) for every edge cheaper than the limit, bit for bit, and an
+// over_limit rejection for every edge that costs more, at limits on both sides of J.
+TEST_F(EdgeEvaluatorTest, ACostLimitChangesNothingBelowItAndStopsAboveIt) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> f(0.0, 1.0);
+  // Smooth relief (slopes up to ~0.25): J varies along the edges and most are admissible.
+  FloatLayer& z = map_.floatLayer(layers::kElevation);
+  for (int iy = 0; iy < 200; ++iy)
+    for (int ix = 0; ix < 200; ++ix)
+      z(ix, iy) = float(0.3 * std::sin(0.09 * ix) * std::cos(0.07 * iy));
+  terms_.push_back({"slope", 2.0, 1.5, plugin("slope")});
+  terms_.push_back({"attitude", 3.0, 0.0, plugin("attitude", [] {
+                      ParamValues p;
+                      p.set("unknown_is_lethal", false);
+                      return p;
+                    }())});
+  useFixtureCost(0.7);
+  const auto& e = evaluator();
+  int priced = 0, stopped = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Primitive p = randomPrimitive(rng, {0.0, 0.0, 0.1 * i});
+    const EdgeEvaluation full = e.evaluate(p);
+    if (!full.admissible) continue;
+    // Above J: the same evaluation.
+    const EdgeEvaluation above = e.evaluate(p, full.cost * (1.0 + 1e-9));
+    ASSERT_TRUE(above.admissible);
+    EXPECT_EQ(above.cost, full.cost);
+    EXPECT_FALSE(above.over_limit);
+    ++priced;
+    // Below J (and below the length too, now and then): stopped, never priced wrongly.
+    const double limit = f(rng) < 0.2 ? 0.5 * full.length : full.cost * (1.0 - 1e-6 - 0.3 * f(rng));
+    const EdgeEvaluation below = e.evaluate(p, limit);
+    ASSERT_FALSE(below.admissible);
+    EXPECT_TRUE(below.over_limit);
+    EXPECT_EQ(below.check, "cost_limit");
+    EXPECT_EQ(below.cost, INFINITY);
+    EXPECT_LE(below.at_s, full.length + 1e-12);
+    stopped += below.at_s < full.length - 1e-9;  // it stopped before the end: the point of it
+  }
+  EXPECT_GT(priced, 150);
+  EXPECT_GT(stopped, priced / 4);
+}
+
+// An edge that is not admissible is not made admissible by a limit.
+TEST_F(EdgeEvaluatorTest, ACostLimitNeverAdmitsAnInadmissibleEdge) {
+  map_.addFloatLayer(layers::kOccupancy, 0.0f);
+  terms_.push_back({"slope", 1.0, 1.5, plugin("slope")});
+  const auto& e = evaluator();
+  const Primitive off{{9.5, 0.0, 0.0}, "S", {{'S', 0.0, 2.0}}, 0.0};  // leaves the map
+  EXPECT_FALSE(e.evaluate(off).admissible);
+  EXPECT_FALSE(e.evaluate(off, 1e9).admissible);
+  EXPECT_FALSE(e.evaluate(off, 1e9).over_limit);
+}
+
 TEST(GaussLegendre, ExactOnPolynomialsOfDegree2mMinus1) {
   for (int m = 1; m <= 8; ++m) {
     const auto [x, w] = gaussLegendre(m);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@ struct EdgeEvaluation {
   std::string reason;
   std::optional<CellIndex> cell;  // the cell at fault, where there is one
   double at_s = 0.0;              // arc length at which it was rejected
+  bool over_limit = false;        // evaluate(p, limit) stopped: J would exceed the limit
 };
 
 struct EdgeEvaluatorParams {
@@ -48,6 +50,12 @@ class EdgeEvaluator {
                 EdgeEvaluatorParams params = {});
 
   EdgeEvaluation evaluate(const Primitive& primitive) const;
+  // The same, but a search that only wants edges cheaper than `cost_limit` (an RRT* parent or
+  // rewiring test) is answered as soon as J must exceed it: the integral so far plus the
+  // length still to go (J >= length) beyond the limit. Such an edge comes back inadmissible
+  // with `over_limit` (check "cost_limit"); every edge with J < cost_limit is priced exactly as
+  // by evaluate(p), so the search takes the same decisions, only sooner.
+  EdgeEvaluation evaluate(const Primitive& primitive, double cost_limit) const;
   // Admissibility of one pose (reason filled when it is not).
   EdgeEvaluation checkPose(const Pose2& pose) const;
   // Call after CostModel::update with what it returned (obstacles feed the FCL octree).
@@ -74,10 +82,16 @@ class EdgeEvaluator {
   };
   double rasterIntegrand(CellIndex c) const;
   double poseIntegrand(const OrientedPose& p, EdgeEvaluation& out, double s) const;
+  // What evaluate(p, limit) stops at: J so far plus the length after `s` beyond `limit`.
+  struct CostLimit {
+    double limit = INFINITY;
+    double length = 0.0;  // the whole primitive's
+    bool exceeded(double cost_so_far, double s) const;
+  };
   void integrateSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
-                        EdgeEvaluation& out) const;
+                        const CostLimit& limit, EdgeEvaluation& out) const;
   void integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,
-                          EdgeEvaluation& out) const;
+                          const CostLimit& limit, EdgeEvaluation& out) const;
   bool footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluation& out, double s) const;
   bool bodyTouches(const Pose2& p, CellIndex cell) const;
 
