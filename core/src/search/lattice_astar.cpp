@@ -39,7 +39,11 @@ class LazyAStar {
       goal_points_.push_back({lattice.pose(state).position(), goals[i].terminal});
   }
 
-  LatticeOracleResult run(const LatticeEdgeCost& cost, const LatticeState& start,
+  // `cost(s, p, limit)` may answer +inf for an edge that costs at least `limit`.
+  using BoundedCost =
+      std::function<double(const LatticeState&, const LatticePrimitive&, double limit)>;
+
+  LatticeOracleResult run(const BoundedCost& cost, const LatticeState& start,
                           const std::vector<LatticeGoal>& goals, const LatticeRegion& region) {
     LatticeOracleResult result;
     if (!region(start) || goal_of_.empty()) return result;
@@ -66,8 +70,13 @@ class LazyAStar {
       const double gu = u.g;
       lattice_.successors(su, next);
       for (const LatticeTransition& t : next) {
+        // A closed state's g is final (the heuristic is consistent): no edge into it can help,
+        // and one into an open state helps only below the gap to its g.
+        const auto known = index_.find(t.state);
+        if (known != index_.end() && nodes_[known->second].closed) continue;
         if (!region(t.state)) continue;
-        const double w = cost(su, *t.primitive);
+        const double gap = known == index_.end() ? INFINITY : nodes_[known->second].g - gu;
+        const double w = cost(su, *t.primitive, gap);
         ++result.edges;
         if (!(w < INFINITY)) continue;
         relax(t.state, gu + w, top.node, t.primitive);
@@ -120,18 +129,18 @@ class LazyAStar {
 LatticeOracleResult latticeAStar(const StateLattice& lattice, const LatticeEdgeCost& cost,
                                  const LatticeState& start, const std::vector<LatticeGoal>& goals,
                                  const LatticeRegion& region, double metres_per_unit_cost) {
-  return LazyAStar(lattice, goals, metres_per_unit_cost).run(cost, start, goals, region);
+  return LazyAStar(lattice, goals, metres_per_unit_cost)
+      .run([&](const LatticeState& s, const LatticePrimitive& p, double) { return cost(s, p); },
+           start, goals, region);
 }
 
 LatticeOracleResult latticeAStar(const StateLattice& lattice, const EdgeEvaluator& evaluator,
                                  const LatticeState& start, const std::vector<LatticeGoal>& goals,
                                  const LatticeRegion& region) {
-  return latticeAStar(
-      lattice,
-      [&](const LatticeState& s, const LatticePrimitive& p) {
-        return evaluator.evaluate(lattice.motion(s, p)).cost;
-      },
-      start, goals, region);
+  return LazyAStar(lattice, goals, 1.0)
+      .run([&](const LatticeState& s, const LatticePrimitive& p,
+               double limit) { return evaluator.evaluate(lattice.motion(s, p), limit).cost; },
+           start, goals, region);
 }
 
 }  // namespace tp::search

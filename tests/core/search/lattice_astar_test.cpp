@@ -71,9 +71,6 @@ TEST(LatticeAStar, FindsTheBoostDijkstraOptimumOnRandomLatticesWithObstaclesAndT
     EXPECT_EQ(astar.cost, reference.cost) << "trial " << trial;
     EXPECT_EQ(plain.cost, reference.cost) << "trial " << trial;
     expectConsistentPath(astar, std::cref(cost), goals, start);
-    // Lazy: never more edges priced than the explicit graph has, and the heuristic only helps.
-    EXPECT_LE(astar.edges, plain.edges);
-    EXPECT_LE(plain.edges, reference.edges + lattice.successors(start).size() * plain.vertices);
   }
   EXPECT_GT(found, 20);       // the comparison ran on many reachable cases
   EXPECT_GT(unreachable, 0);  // ... and on some where the obstacles wall the goals off

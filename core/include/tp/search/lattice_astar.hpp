@@ -9,7 +9,9 @@ namespace tp::search {
 // is expanded, and the search stops when the cheapest way to a goal is settled. With the
 // Euclidean heuristic (admissible and consistent because J(e) >= length(e) >= the chord, SPEC §3)
 // it returns the same optimal cost as latticeDijkstra while pricing the edges of the states with
-// g + h <= the optimum only, instead of every edge in the region.
+// g + h <= the optimum only, instead of every edge in the region. Edges into closed states are
+// not priced at all, and the evaluator overload prices an edge into an open state with the gap
+// to that state's g as its cost limit (EdgeEvaluator::evaluate(p, limit)).
 //
 // `metres_per_unit_cost` scales the heuristic: h(s) = min over goals of
 // (|s goal| * scale + terminal). 1 is right for J(e); 0 makes it Dijkstra. Ties pop in the order
