@@ -1,6 +1,8 @@
 add_subdirectory(common)
 add_subdirectory(perception)
+add_subdirectory(onboard)
 add_subdirectory(sim)
 add_subdirectory(viewer)
 add_subdirectory(bench)
+add_subdirectory(rgator)
 add_subdirectory(tplan)

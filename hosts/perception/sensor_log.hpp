@@ -9,11 +9,20 @@
 #include <utility>
 #include <vector>
 
+#include <pcl/PCLPointCloud2.h>
+
 #include "lidar_scan.hpp"
 #include "tp/map/cell_region.hpp"
 #include "tp/map/grid_geometry.hpp"
+#include "tp/map/terrain_map.hpp"
 
 namespace tp::perception {
+
+// Reads a PCD file whole (any fields, any encoding) after vetting its header; a corrupt or
+// truncated file, or one PCL cannot parse, is an InputError naming the file. The header's
+// VIEWPOINT goes into the optional outputs.
+pcl::PCLPointCloud2 readPcdBlob(const std::string& file, Eigen::Vector4f* sensor_origin = nullptr,
+                                Eigen::Quaternionf* sensor_orientation = nullptr);
 
 // The on-disk sensor log (`tplan run --record DIR`): what a host fed the mapping, so that the
 // RGator host (or a test) can replay exactly the same data later. A log directory holds
@@ -26,8 +35,16 @@ namespace tp::perception {
 //                  exact floats, and a truncated file is detected from its size)
 //   poses.csv      stamp_s,x,y,yaw,z,pitch,roll,speed_mps (vehicle poses, ENU, rad, m/s)
 //   soil.csv       stamp_s,ix,iy,label (soil-label sightings on the soil grid's cells)
+//   soil_sightings.csv  stamp_s,rows: each non-empty addSoilSighting() call, its rows being the
+//                  next `rows` of soil.csv (manifest soil.sightings; added to version 1: a log
+//                  without it groups soil.csv by stamp)
+//   prior.tpmap    optional (manifest `prior`, null when none; added to version 1): the
+//                  planner's prior as a native map (tp/io/native_map_io.hpp), so that a replay
+//                  starts from the very belief the host started from
 // Doubles are written with %.17g, so everything round-trips bit-exactly. Version 1 fixes all
-// file names; the manifest lists them for people and other tools.
+// file names; the manifest lists them for people and other tools. The simulator adds to `meta`
+// an `onboard` object: rate_hz, map_update_hz, initial_scans, start and goal [x, y, yaw],
+// start_s and end_s (the first and last tick), which a replay needs to make the same calls.
 
 // A vehicle pose as the host logged it.
 struct LoggedPose {
@@ -55,6 +72,11 @@ class SensorLogWriter {
   // v). Required before the first addSoilSighting(); without it the manifest's grid is null.
   void setSoilGrid(const GridGeometry& grid, std::vector<std::string> legend);
 
+  // Writes prior.tpmap: the planner's starting map. Throws InputError when it cannot.
+  void setPrior(const TerrainMap& prior);
+  // Sets meta[key] (the manifest is written by finish()).
+  void addMeta(const std::string& key, nlohmann::json value);
+
   void addScan(const LidarScan& scan);
   void addPose(double stamp_s, double x, double y, double yaw, double z, double pitch, double roll,
                double speed_mps);
@@ -80,8 +102,9 @@ class SensorLogWriter {
   nlohmann::json meta_;
   std::optional<GridGeometry> soil_grid_;
   std::vector<std::string> legend_;
-  std::ofstream scans_, poses_, soil_;
-  std::size_t scan_count_ = 0, pose_count_ = 0, soil_rows_ = 0;
+  std::ofstream scans_, poses_, soil_, sightings_;
+  std::size_t scan_count_ = 0, pose_count_ = 0, soil_rows_ = 0, sighting_count_ = 0;
+  bool has_prior_ = false;
   bool finished_ = false;
 };
 
@@ -94,9 +117,18 @@ class SensorLogReader {
   std::size_t scanCount() const { return scans_.size(); }
   // Loads scan i's cloud; a corrupt or truncated PCD is an InputError naming the file.
   LidarScan scan(std::size_t i) const;
+  double scanStamp(std::size_t i) const { return scans_.at(i).stamp_s; }
+  std::filesystem::path scanFile(std::size_t i) const { return dir_ / scans_.at(i).file; }
   const std::vector<LoggedPose>& poses() const { return poses_; }
   // Soil rows grouped into sightings: consecutive rows with the same stamp form one sighting.
   const std::vector<SoilSighting>& soil() const { return soil_; }
+  // The sightings as the host made them, one per addSoilSighting() call (soil_sightings.csv);
+  // for a log without that file, soil().
+  const std::vector<SoilSighting>& soilSightings() const {
+    return has_sightings_ ? sightings_ : soil_;
+  }
+  // prior.tpmap when the log carries one.
+  std::optional<std::filesystem::path> priorFile() const { return prior_file_; }
   const std::optional<GridGeometry>& soilGrid() const { return soil_grid_; }
   const std::vector<std::string>& soilLegend() const { return legend_; }
   const nlohmann::json& manifest() const { return manifest_; }
@@ -113,12 +145,18 @@ class SensorLogReader {
   void readScans();
   void readPoses();
   void readSoil();
+  void readSightings();
 
   std::filesystem::path dir_;
   nlohmann::json manifest_;
   std::vector<ScanEntry> scans_;
   std::vector<LoggedPose> poses_;
-  std::vector<SoilSighting> soil_;
+  std::vector<SoilSighting> soil_, sightings_;
+  std::vector<std::pair<CellIndex, std::int32_t>> soil_rows_list_;  // every soil.csv row
+  std::vector<double> soil_row_stamps_;
+  std::size_t soil_rows_ = 0;
+  bool has_sightings_ = false;
+  std::optional<std::filesystem::path> prior_file_;
   std::optional<GridGeometry> soil_grid_;
   std::vector<std::string> legend_;
 };

@@ -2,17 +2,15 @@
 
 #include <cmath>
 
+#include "onboard_stack.hpp"
 #include "path_follower.hpp"
 #include "prior_map.hpp"
 #include "sensor_log.hpp"
 #include "sim_random.hpp"
-#include "terrain_mapper.hpp"
-#include "tp/map/region_set.hpp"
 #include "tp/motion/state_lattice.hpp"
-#include "tp/pipeline/hybrid_pipeline.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
 #include "tp/plan/stopwatch.hpp"
-#include "tp/search/lattice_oracle.hpp"
+#include "tp/search/lattice_astar.hpp"
 #include "vehicle_kinematics.hpp"
 
 namespace tp::sim {
@@ -38,14 +36,6 @@ namespace {
 // The sensors' noise and the soil confusion: a stream of its own (sim_random.hpp).
 constexpr std::uint64_t kSensorStream = 103;
 
-// The planning share of a tick: everything but the fusion of map changes into costs.
-double planningMs(const std::map<std::string, double>& timing) {
-  double sum = 0;
-  for (const char* k : {"planner_update", "trigger", "repair", "reseed", "seed", "prime"})
-    if (auto it = timing.find(k); it != timing.end()) sum += it->second;
-  return sum;
-}
-
 // A config for pricing motion on the true map: the same cost terms, primitives and vehicle,
 // no planners.
 PipelineConfig oracleConfig(const PipelineConfig& c) {
@@ -57,7 +47,9 @@ PipelineConfig oracleConfig(const PipelineConfig& c) {
 
 }  // namespace
 
-// One trial: the state the loop carries from tick to tick.
+// One trial: the state the loop carries from tick to tick. The world's side (truth, LiDAR,
+// judge, follower, kinematics, oracle) lives here; the vehicle's side (mapping, pending
+// changes, planner, bookkeeping) is the OnboardStack, which the RGator host's replay shares.
 class Simulation::Trial {
  public:
   Trial(const Simulation& sim, const Pose2& start, const Pose2& goal, std::uint64_t seed)
@@ -66,8 +58,8 @@ class Simulation::Trial {
         truth_(assemblePipeline(oracleConfig(*sim.config_), *sim.registry_,
                                 TerrainMap(sim.world_->map()))),
         oracle_(runOracle(start, goal)),
-        pipeline_(assemblePipeline(*sim.config_, *sim.registry_, TerrainMap(sim.prior_))),
-        hybrid_(pipeline_, HybridParams::from(sim.config_->hybrid)),
+        onboard_(*sim.config_, *sim.registry_, TerrainMap(sim.prior_),
+                 sim.lidar_ ? std::optional(s_.mapping) : std::nullopt),
         judge_(sim.world_->map(), sim.config_->vehicle, s_.judge),
         follower_(s_.follower, sim.config_->vehicle.speed_mps),
         kinematics_(sim.config_->vehicle,
@@ -77,8 +69,6 @@ class Simulation::Trial {
     r_.start = start;
     r_.goal = goal;
     state_.pose = start;
-    if (sim.lidar_)
-      mapper_ = std::make_unique<perception::TerrainMapper>(*pipeline_.map, s_.mapping);
   }
 
   RunResult run(const RunOptions& options) {
@@ -87,10 +77,6 @@ class Simulation::Trial {
     const ProgressFn& progress = options.progress;
     // The vehicle looks around before it plans; the clock starts when it sets off.
     for (int k = 0; k < s_.simulation.initial_scans; ++k) sense(0.0);
-    if (!pending_.empty()) {
-      for (const MapChange& c : takePending()) pipeline_.map->markDirty(c.layer, c.region);
-      applyMapChanges(pipeline_);
-    }
     if (!seed()) return finish(t0);
     const double dt = 1.0 / s_.simulation.rate_hz;
     const double horizon = judge_.simTimeLimit(r_.start, r_.goal);
@@ -106,17 +92,19 @@ class Simulation::Trial {
       }
       const bool deliver = t >= next_update - 1e-9;
       if (deliver) next_update += 1.0 / s_.simulation.map_update_hz;
+      last_tick_s_ = t;
       if (!tick(t, deliver) || !drive(t, dt)) break;
       if (t > horizon) {
         end(Outcome::timeout, "simulated time beyond " + std::to_string(horizon) + " s");
         break;
       }
-      if (r_.planning_cpu_ms > 1e3 * s_.judge.planning_time_limit_s) {
+      if (onboard_.record().planning_cpu_ms > 1e3 * s_.judge.planning_time_limit_s) {
         end(Outcome::timeout, "planning time beyond the limit");
         break;
       }
       if (progress && t >= next_progress) {
-        progress(t, (state_.pose.position() - r_.goal.position()).norm(), r_.repairs);
+        progress(t, (state_.pose.position() - r_.goal.position()).norm(),
+                 onboard_.record().repairs);
         next_progress += s_.simulation.progress_every_s;
       }
     }
@@ -136,10 +124,8 @@ class Simulation::Trial {
     lidar_ms_ += msSince(t0);
     const auto soil = soilSighting();
     if (log_) log_->addScan(scan), log_->addSoilSighting(t, soil);
-    const auto t1 = SteadyClock::now();
-    for (const MapChange& ch : mapper_->integrate(scan)) addPending(ch);
-    for (const MapChange& ch : mapper_->observeSoil(soil)) addPending(ch);
-    mapping_ms_ += msSince(t1);
+    onboard_.integrate(scan);
+    onboard_.observeSoil(soil);
   }
 
   // The true labels of the cells near the vehicle, each replaced by another label with the
@@ -165,20 +151,10 @@ class Simulation::Trial {
     return seen;
   }
 
-  void addPending(const MapChange& c) { pending_[c.layer].add(c.region); }
-
-  std::vector<MapChange> takePending() {
-    std::vector<MapChange> out;
-    for (const auto& [layer, regions] : pending_)
-      for (const CellRegion& region : regions.regions()) out.push_back({layer, region});
-    pending_.clear();
-    return out;
-  }
-
   bool seed() {
-    const TickResult res = hybrid_.start(r_.start, r_.goal);
-    record(0.0, res);
-    if (hybrid_.stopped()) {
+    const TickResult res = onboard_.start(r_.start, r_.goal);
+    recordLidar();
+    if (onboard_.hybrid().stopped()) {
       end(Outcome::planner_failed, "no initial path: " + res.status.message);
       return false;
     }
@@ -187,19 +163,25 @@ class Simulation::Trial {
 
   // `deliver`: hand the changes mapped since the last delivery to the planner.
   bool tick(double t, bool deliver) {
-    const TickResult res = hybrid_.tick(t, state_.pose, deliver ? takePending() : kNoChanges);
-    record(t, res);
-    if (res.path_changed) follower_.reset(hybrid_.progress());
-    if (hybrid_.stopped()) {
+    const TickResult res = onboard_.tick(t, state_.pose, deliver);
+    recordLidar();
+    if (res.path_changed) follower_.reset(onboard_.hybrid().progress());
+    if (onboard_.hybrid().stopped()) {
       end(Outcome::planner_failed, "the pipeline stopped: " + res.status.message);
       return false;
     }
     return true;
   }
 
+  // The emulator's share of the tick, beside the stack's own figures.
+  void recordLidar() {
+    lidar_tick_ms_.push_back(lidar_ms_);
+    lidar_ms_ = 0;
+  }
+
   bool drive(double t, double dt) {
     FollowState f;
-    const DriveCommand c = follower_.command(hybrid_.committed(), state_, &f);
+    const DriveCommand c = follower_.command(onboard_.hybrid().committed(), state_, &f);
     if (f.arrived) {
       end(Outcome::success, "");
       return false;
@@ -236,33 +218,22 @@ class Simulation::Trial {
       driven_cost_.reset();
   }
 
-  void record(double t, const TickResult& res) {
-    for (const auto& [k, ms] : res.timing_ms) r_.tick_ms[k].push_back(ms);
-    r_.tick_ms["lidar"].push_back(lidar_ms_);
-    r_.tick_ms["mapping"].push_back(mapping_ms_);
-    lidar_ms_ = mapping_ms_ = 0;
-    r_.planning_cpu_ms += planningMs(res.timing_ms);
-    if (res.action == HybridAction::repaired) ++r_.repairs;
-    if (res.action == HybridAction::reseeded) ++r_.reseeds;
-    if (!res.repair_failure.empty()) ++r_.repair_failures[res.repair_failure];
-    if (auto ms = res.timing_ms.find("repair"); ms != res.timing_ms.end()) {
-      repair_ms_ += ms->second;
-      if (auto e = res.stats.find("expansions"); e != res.stats.end()) expansions_ += e->second;
-    }
-    if (res.path_changed || res.action == HybridAction::seeded) {
-      PlanSnapshot snap{t, toString(res.action), res.trigger, hybrid_.committed(), {}, {}};
-      if (res.action == HybridAction::repaired)
-        snap.repair_ms = repair_ms_, snap.expansions = expansions_;
-      r_.plans.push_back(std::move(snap));
-    }
-    // A repair goes on while the tick says `repairing`; anything else ends it.
-    if (res.action != HybridAction::repairing) repair_ms_ = expansions_ = 0.0;
-  }
-
   void startLog(const RunOptions& options) {
     log_.emplace(options.record_dir, options.record_meta);
     const TerrainMap& truth = sim_.world_->map();
     log_->setSoilGrid(truth.geometry(), truth.labelLayer(layers::kSoilLabel).legend);
+    log_->setPrior(sim_.prior_);
+  }
+
+  // What a replay needs to feed the stack the same calls at the same ticks (sensor_log.hpp).
+  nlohmann::json onboardMeta() const {
+    return {{"rate_hz", s_.simulation.rate_hz},
+            {"map_update_hz", s_.simulation.map_update_hz},
+            {"initial_scans", sim_.lidar_ ? s_.simulation.initial_scans : 0},
+            {"start", {r_.start.x, r_.start.y, r_.start.yaw}},
+            {"goal", {r_.goal.x, r_.goal.y, r_.goal.yaw}},
+            {"start_s", 0.0},
+            {"end_s", last_tick_s_}};
   }
 
   void end(Outcome o, std::string reason) {
@@ -275,8 +246,8 @@ class Simulation::Trial {
     std::optional<double> cost;
   };
 
-  // Before the planner's pipeline exists: the search's graph (~160 MB on the default world)
-  // is freed before the belief, the mapping and the trees take theirs.
+  // Before the planner's pipeline exists: the search's nodes and queue
+  // are freed before the belief, the mapping and the trees take theirs.
   Oracle runOracle(const Pose2& start, const Pose2& goal) const {
     if (!s_.simulation.oracle || !truth_.primitives) return {};
     const StateLattice& lattice = truth_.primitives->lattice();
@@ -286,15 +257,22 @@ class Simulation::Trial {
       const Eigen::Vector2d p = lattice.pose(s).position();
       return (p - a).norm() + (p - b).norm() <= budget;
     };
-    const auto found =
-        search::latticeDijkstra(lattice, *truth_.evaluator, lattice.nearestState(start),
-                                {{lattice.nearestState(goal), 0.0}}, inside);
+    const auto found = search::latticeAStar(lattice, *truth_.evaluator, lattice.nearestState(start),
+                                            {{lattice.nearestState(goal), 0.0}}, inside);
     Oracle o{true, found.found(), std::nullopt};
     if (found.found()) o.cost = found.cost;
     return o;
   }
 
   RunResult finish(SteadyClock::time_point t0) {
+    onboard::OnboardRecord rec = onboard_.takeRecord();
+    r_.planning_cpu_ms = rec.planning_cpu_ms;
+    r_.repairs = rec.repairs;
+    r_.reseeds = rec.reseeds;
+    r_.repair_failures = std::move(rec.repair_failures);
+    r_.tick_ms = std::move(rec.tick_ms);
+    r_.tick_ms["lidar"] = std::move(lidar_tick_ms_);
+    r_.plans = std::move(rec.plans);
     r_.path_length_m = state_.odometer_m;
     r_.path_cost = driven_cost_;
     r_.sim_time_s = r_.trajectory.empty() ? 0.0 : r_.trajectory.back().t;
@@ -302,9 +280,12 @@ class Simulation::Trial {
     r_.oracle_run = oracle_.run;
     r_.feasible = oracle_.feasible;
     r_.oracle_cost = oracle_.cost;
-    if (log_) log_->finish();
+    if (log_) {
+      log_->addMeta("onboard", onboardMeta());
+      log_->finish();
+    }
     // The pipeline's plugins point at the map: it moves out as a whole and outlives them.
-    r_.belief = std::move(pipeline_.map);
+    r_.belief = onboard_.releaseBelief();
     return std::move(r_);
   }
 
@@ -312,22 +293,17 @@ class Simulation::Trial {
   const SimSettings& s_;
   AssembledPipeline truth_;  // the true map, costed: the oracle and the price of what is driven
   Oracle oracle_;
-  AssembledPipeline pipeline_;
-  HybridPipeline hybrid_;
+  onboard::OnboardStack onboard_;
   Judge judge_;
   PathFollower follower_;
   VehicleKinematics kinematics_;
-  std::unique_ptr<perception::TerrainMapper> mapper_;
   std::optional<perception::SensorLogWriter> log_;
   std::mt19937_64 rng_;
   VehicleState state_;
-  // What the mapping changed since the last delivery, per layer. The mapping writes the belief
-  // at once (and marks it dirty); the costs catch up at the delivery.
-  RegionChanges pending_;  // mapped since the last delivery
-  inline static const std::vector<MapChange> kNoChanges;
   std::optional<double> driven_cost_ = 0.0;
-  double lidar_ms_ = 0, mapping_ms_ = 0;
-  double repair_ms_ = 0, expansions_ = 0;  // of the repair going on, over its ticks
+  double lidar_ms_ = 0;
+  std::vector<double> lidar_tick_ms_;  // per tick, like the stack's figures
+  double last_tick_s_ = 0;
   RunResult r_;
 };
 

@@ -12,6 +12,7 @@
 
 #include "judge.hpp"
 #include "lidar_emulator.hpp"
+#include "plan_snapshot.hpp"
 #include "sim_settings.hpp"
 #include "sim_world.hpp"
 #include "tp/config/pipeline_config.hpp"
@@ -30,15 +31,7 @@ struct TrajectorySample {
 };
 
 // The committed path after the seed and after every repair or re-seed (Figs. 7, 9, 11).
-struct PlanSnapshot {
-  double t = 0;
-  std::string action;  // "seeded", "repaired", "reseeded"
-  std::string trigger;
-  Path path;
-  // A repair's own figures, summed over the ticks it was sliced across (none for a seed):
-  // wall time of the repairer, and the vertices it expanded.
-  std::optional<double> repair_ms, expansions;
-};
+using PlanSnapshot = onboard::PlanSnapshot;
 
 // What a closed-loop trial produced (summary.json; docs/simulation.md).
 struct RunResult {

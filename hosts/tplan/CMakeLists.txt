@@ -12,5 +12,5 @@ add_executable(tplan main.cpp ${TP_TPLAN_COMMANDS} soil_surface.cpp pose_option.
 add_dependencies(tplan tp_build_info)
 target_include_directories(tplan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tplan PRIVATE tp_core tp_host_common tp_sim tp_soil_bekker_model CLI11::CLI11
-                      tp_viewer tp_benchmark)
+                      tp_viewer tp_benchmark tp_rgator)
 install(TARGETS tplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -21,6 +21,7 @@ using Action = std::function<int()>;
 Action addPluginsCommand(CLI::App& app);
 Action addValidateCommand(CLI::App& app);
 Action addRunCommand(CLI::App& app);
+Action addReplayCommand(CLI::App& app);
 Action addSteerCommand(CLI::App& app);
 Action addPrimitivesCommand(CLI::App& app);
 Action addCostmapCommand(CLI::App& app);

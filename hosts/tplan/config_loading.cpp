@@ -1,10 +1,17 @@
 #include "commands.hpp"
+#include "replay.hpp"
 #include "sim_settings.hpp"
 
 namespace tp::cli {
 
 PipelineConfig loadConfig(const std::string& file, PluginRegistry& registry) {
-  return loadPipelineConfig(file, registry, sim::simSections());
+  std::vector<ConfigSection> sections = sim::simSections();
+  sections.push_back(rgator::replaySection());
+  PipelineConfig config = loadPipelineConfig(file, registry, sections);
+  // The host sections' cross-field rules (a LiDAR's rays per scan, min < max) are checked here,
+  // at load, so that `tplan validate` refuses what `tplan run` would.
+  sim::SimSettings::fromConfig(config);
+  return config;
 }
 
 }  // namespace tp::cli

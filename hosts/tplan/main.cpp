@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
       {"plugins", addPluginsCommand(app)},
       {"validate", addValidateCommand(app)},
       {"run", addRunCommand(app)},
+      {"replay", addReplayCommand(app)},
       {"steer", addSteerCommand(app)},
       {"primitives", addPrimitivesCommand(app)},
       {"costmap", addCostmapCommand(app)},

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "replay.hpp"
+#include "test_support.hpp"
+#include "tp/config/pipeline_config.hpp"
+#include "tp/plugins/plugin_registry.hpp"
+
+namespace tp::rgator::test {
+
+// A 30 m x 16 m world of loam, the Jackal and the paper's hybrid, with iteration budgets and
+// generous clocks so that a run is the same on a loaded machine (the simulator tests' world).
+// `flat`: a level world (amplitude 0), on which a ring of points at z = 0 is the truth.
+std::string worldConfig(const std::string& extra = "", bool flat = false);
+
+// A config loaded as `tplan replay` loads it: the simulator's sections and replay:.
+struct Loaded {
+  tp::test::TempDir dir;
+  PluginRegistry registry;
+  PipelineConfig config;
+  explicit Loaded(const std::string& text);
+};
+
+// A flat ring of ground points around a sensor `height` m above flat ground at z = 0, in the
+// sensor frame (level sensor): `rings` circles from 1 m out to `range` m.
+pcl::PointCloud<pcl::PointXYZ> groundRing(double height, double range, int rings = 8,
+                                          int per_ring = 90);
+
+// A manifest log of a vehicle driving +x at `speed` m/s from (x0, y0): poses at 10 Hz over
+// [0, duration], a cloud (groundRing) at each stamp of `cloud_stamps`, written as binary PCD.
+struct ManifestLog {
+  std::filesystem::path manifest;
+  std::vector<std::filesystem::path> clouds;
+};
+ManifestLog writeDrivingLog(const std::filesystem::path& dir, double duration,
+                            const std::vector<double>& cloud_stamps, double speed = 0.5,
+                            double x0 = 3.0, double y0 = 8.0, const std::string& extra_yaml = "");
+
+// Stamps from `from` to `to` (inclusive) every `step`.
+std::vector<double> stamps(double from, double to, double step);
+
+}  // namespace tp::rgator::test
