@@ -24,6 +24,18 @@ if(TP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets (tests/fuzz): clang only. Everything is instrumented for coverage and built
+# with ASan + UBSan; only the fuzzers link libFuzzer's main.
+option(TP_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(TP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TP_FUZZ=ON needs clang (e.g. CXX=clang++-14 CC=clang-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(GNUInstallDirs)
 # Layout shared by the build tree and an install: bin/tplan finds its plugins in
 # ../lib/terrainplanner/plugins, so neither needs an absolute path compiled in.
@@ -65,6 +77,9 @@ if(TP_BUILD_TESTS)
 endif()
 if(TP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(TP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Package config for out-of-tree plugins: find_package(TerrainPlanner) -> TerrainPlanner::core

@@ -9,6 +9,7 @@
 
 #include <memory>
 
+#include "sim_settings.hpp"
 #include "tp/config/pipeline_config.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
 
@@ -22,7 +23,8 @@ struct Scene {
   Scene() {
     registry.addDirectory(TP_PLUGIN_DIR);
     config = tp::loadPipelineConfig(
-        std::string(TP_SOURCE_DIR) + "/configs/planners/rrt_star_geometric.yaml", registry);
+        std::string(TP_SOURCE_DIR) + "/configs/planners/rrt_star_geometric.yaml", registry,
+        tp::sim::simSections());
     pipeline = tp::assemblePipeline(config, registry);
   }
 

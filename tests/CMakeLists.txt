@@ -34,6 +34,18 @@ tp_add_test_binary(tp_plugin_tests plugins ${TP_PLUGIN_TEST_LIBRARIES} tp_ompl t
 tp_add_test_binary(tp_host_tests hosts/ tp_host_common)
 tp_add_test_binary(tp_bench_host_tests hosts/bench tp_benchmark tp_sim)
 tp_add_test_binary(tp_viewer_tests hosts/viewer tp_viewer tp_sim)
+# Fault injection (tests/fault): plugins that fail on purpose, limits, atomic results.
+add_subdirectory(fault/plugins)
+tp_add_test_binary(tp_fault_tests fault/ tp_sim tp_benchmark)
+# The bench's hand-made rows, for the atomic-results test.
+target_sources(tp_fault_tests PRIVATE hosts/bench/synthetic_rows.cpp)
+target_include_directories(tp_fault_tests PRIVATE hosts/bench)
+target_compile_definitions(tp_fault_tests PRIVATE
+  TP_FAULT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test-fault-plugins")
+# The plugins the fault tests' configs name (configs/default.yaml, hybrid.yaml).
+add_dependencies(tp_fault_tests tp_fault_plugins tp_plugin_dubins tp_plugin_slope
+                 tp_plugin_soil_bekker tp_plugin_attitude tp_plugin_vd_rrt_star
+                 tp_plugin_vd_dstar_lite)
 # The simulator's and the perception's parts, one binary each (hosts/sim/*, hosts/perception).
 foreach(part IN ITEMS sim/world sim/lidar perception sim)
   string(REPLACE "/" "_" lib "tp_${part}")
@@ -45,6 +57,9 @@ foreach(part IN ITEMS sim/world sim/lidar perception sim)
     tp_add_test_binary(${lib}_tests ${dir} ${lib})
   endif()
 endforeach()
+
+# The RGator host's replay (hosts/rgator); tp_sim records the logs its key test replays.
+tp_add_test_binary(tp_rgator_tests hosts/rgator tp_rgator tp_sim)
 
 # Installs the project into a temporary prefix and builds examples/ against it.
 add_test(NAME out_of_tree_plugin

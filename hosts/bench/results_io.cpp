@@ -8,6 +8,7 @@
 #include "bench_summary.hpp"
 #include "ompl_log.hpp"
 #include "summary_markdown.hpp"
+#include "tp/io/atomic_file.hpp"
 
 namespace tp::bench {
 
@@ -18,18 +19,19 @@ nlohmann::json writeResults(const fs::path& dir, const BenchMeta& meta, const Ru
                             std::vector<TrialRow> rows) {
   std::sort(rows.begin(), rows.end(),
             [](const TrialRow& a, const TrialRow& b) { return a.trial < b.trial; });
-  {
-    std::ofstream csv(dir / "trials.csv");
-    csv << csvHeader();
-    for (const TrialRow& r : rows) csv << csvLine(r);
-    std::ofstream jsonl(dir / "trials.jsonl");
-    for (const TrialRow& r : rows) jsonl << toJson(r).dump() << "\n";
-  }
+  // Each file is written whole to a temporary name and renamed, and a failed write (a full
+  // disk) throws: no reader ever sees half a trials.csv or summary.json (SPEC §8).
+  std::string csv = csvHeader(), jsonl;
+  for (const TrialRow& r : rows) csv += csvLine(r);
+  for (const TrialRow& r : rows) jsonl += toJson(r).dump() + "\n";
+  writeFileAtomically(dir / "trials.csv", csv);
+  writeFileAtomically(dir / "trials.jsonl", jsonl);
   const json summary = benchSummary(meta, run, rows);
-  std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
-  std::ofstream(dir / "summary.md") << summaryMarkdown(summary);
-  std::ofstream ompl(dir / "ompl.log");
+  writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
+  writeFileAtomically(dir / "summary.md", summaryMarkdown(summary));
+  std::ostringstream ompl;
   writeOmplLog(ompl, meta, run, rows);
+  writeFileAtomically(dir / "ompl.log", ompl.str());
   writeBenchPlots(dir, summary, rows);
   return summary;
 }

@@ -3,7 +3,11 @@
 #include <cmath>
 #include <random>
 
+#include "prior_map.hpp"
 #include "sim_random.hpp"
+#include "sim_settings.hpp"
+#include "sim_world.hpp"
+#include "tp/io/map_source.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
 
 namespace tp::bench {
@@ -82,12 +86,18 @@ std::vector<PosePair> drawPairsOnTruth(const BenchConfig& bench, const MapDraw& 
   c.primitives.reset();
   c.global_planner.reset();
   c.local_repairer.reset();
-  const AssembledPipeline truth = assemblePipeline(c, registry);
-  const EdgeEvaluator& ev = *truth.evaluator;
+  // The truth and the prior exactly as Simulation builds them for this map's trials.
+  TerrainMap truth_map = buildMap(c.map, c.seed);
+  const AssembledPipeline truth = assemblePipeline(c, registry, TerrainMap(truth_map));
+  const sim::SimSettings s = sim::SimSettings::fromConfig(c);
+  const sim::SimWorld world = sim::SimWorld::create(std::move(truth_map), s.world, c.seed);
+  const AssembledPipeline prior =
+      assemblePipeline(c, registry, sim::makePriorMap(world, s.prior, c.seed));
   const double w = bench.maps.cells_x * bench.maps.resolution_m;
   const double h = bench.maps.cells_y * bench.maps.resolution_m;
-  return drawPairs(bench.pairs, map, w, h,
-                   [&](const Pose2& p) { return ev.checkPose(p).admissible; });
+  return drawPairs(bench.pairs, map, w, h, [&](const Pose2& p) {
+    return truth.evaluator->checkPose(p).admissible && prior.evaluator->checkPose(p).admissible;
+  });
 }
 
 std::uint64_t runSeed(const MapDraw& map, int pair) {

@@ -35,9 +35,10 @@ std::vector<PosePair> drawPairs(const PairsSpec& pairs, const MapDraw& map, doub
 // The row's config for a trial on `map`: the bench's map fields and seeds written in.
 PipelineConfig trialConfig(const PipelineConfig& row, const MapsSpec& maps, const MapDraw& map);
 
-// drawPairs on the TRUE world of `map` as the base config's cost model sees it: a pose is
-// admitted when the edge evaluator admits it there (the footprint clear of obstacles and lethal
-// cells, the attitude within limits).
+// drawPairs on `map` as the base config's cost model sees it: a pose is admitted when the edge
+// evaluator admits it on the TRUE world (the footprint clear of obstacles and lethal cells, the
+// attitude within limits) and on the PRIOR the planner starts from (a coarse survey can make a
+// drivable pose look lethal; a trial from there measures the prior, not the planner).
 std::vector<PosePair> drawPairsOnTruth(const BenchConfig& bench, const MapDraw& map,
                                        const PluginRegistry& registry);
 

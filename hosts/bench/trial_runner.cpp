@@ -6,6 +6,7 @@
 
 #include "run_summary.hpp"
 #include "simulation.hpp"
+#include "tp/io/atomic_file.hpp"
 
 namespace tp::bench {
 
@@ -32,7 +33,7 @@ TrialRow runTrial(const BenchConfig& b, const TrialSpec& t, const PluginRegistry
   const sim::Simulation sim(config, registry);
   const sim::RunResult r = sim.run(t.poses.start, t.poses.goal, t.run_seed);
   if (!run_dir.empty()) {
-    std::ofstream(run_dir / "summary.json") << sim::runSummary(r, commit).dump(2) << "\n";
+    writeFileAtomically(run_dir / "summary.json", sim::runSummary(r, commit).dump(2) + "\n");
     sim::writeTrajectoryCsv(r, run_dir / "trajectory.csv");
   }
   return rowFromRun(t, row.name, r);

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include "tp/diagnostics.hpp"
+#include "tp/io/atomic_file.hpp"
 
 namespace tp::hosts {
 
@@ -29,6 +30,10 @@ OutputDirectory::~OutputDirectory() {
   if (committed_) return;
   std::error_code ec;
   fs::remove_all(staging_, ec);
+}
+
+void OutputDirectory::write(const std::string& name, std::string_view bytes) const {
+  writeFileAtomically(staging_ / name, bytes);
 }
 
 void OutputDirectory::commit() {

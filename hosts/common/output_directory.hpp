@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 namespace tp::hosts {
 
@@ -18,6 +20,10 @@ class OutputDirectory {
   // Where to write now.
   const std::filesystem::path& staging() const { return staging_; }
   std::filesystem::path path(const std::string& name) const { return staging_ / name; }
+  // Writes `bytes` as the staged file `name`, whole or not at all (temporary name + rename);
+  // a failed write (a full disk) throws InputError, so that commit() is never reached with a
+  // half-written file staged.
+  void write(const std::string& name, std::string_view bytes) const;
   void commit();
 
  private:

@@ -1,6 +1,7 @@
 #include "sensor_log.hpp"
 
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/common/io.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 
 #include "csv_rows.hpp"
 #include "tp/diagnostics.hpp"
+#include "tp/io/native_map_io.hpp"
 
 namespace tp::perception {
 
@@ -26,6 +28,9 @@ const std::string kScansHeader =
     "index,stamp_s,file,tx,ty,tz,r00,r01,r02,r10,r11,r12,r20,r21,r22,points";
 const std::string kPosesHeader = "stamp_s,x,y,yaw,z,pitch,roll,speed_mps";
 const std::string kSoilHeader = "stamp_s,ix,iy,label";
+const std::string kSightingsHeader = "stamp_s,rows";
+constexpr const char* kSightings = "soil_sightings.csv";
+constexpr const char* kPrior = "prior.tpmap";
 
 // %.17g: enough digits for every double to read back bit-identical.
 std::string num(double v) {
@@ -91,6 +96,7 @@ SensorLogWriter::SensorLogWriter(fs::path dir, json meta)
     scans_ = openCsv(partial_ / "scans.csv", kScansHeader);
     poses_ = openCsv(partial_ / "poses.csv", kPosesHeader);
     soil_ = openCsv(partial_ / "soil.csv", kSoilHeader);
+    sightings_ = openCsv(partial_ / kSightings, kSightingsHeader);
   } catch (const std::exception& e) {
     fs::remove_all(partial_, ec);
     throw InputError(partial_.string() + ": cannot create the sensor log (" + e.what() + ")");
@@ -102,6 +108,7 @@ SensorLogWriter::~SensorLogWriter() {
   scans_.close();
   poses_.close();
   soil_.close();
+  sightings_.close();
   std::error_code ec;
   fs::remove_all(partial_, ec);
 }
@@ -116,6 +123,17 @@ void SensorLogWriter::setSoilGrid(const GridGeometry& grid, std::vector<std::str
     throw std::logic_error("SensorLogWriter: the soil grid changed after sightings were logged");
   soil_grid_ = grid;
   legend_ = std::move(legend);
+}
+
+void SensorLogWriter::setPrior(const TerrainMap& prior) {
+  requireOpen();
+  writeNativeMap(prior, partial_ / kPrior);
+  has_prior_ = true;
+}
+
+void SensorLogWriter::addMeta(const std::string& key, json value) {
+  requireOpen();
+  meta_[key] = std::move(value);
 }
 
 void SensorLogWriter::addScan(const LidarScan& scan) {
@@ -160,6 +178,9 @@ void SensorLogWriter::addSoilSighting(
   for (const auto& [cell, label] : labels)
     soil_ << stamp << ',' << cell.ix << ',' << cell.iy << ',' << label << '\n';
   soil_rows_ += labels.size();
+  if (labels.empty()) return;
+  sightings_ << stamp << ',' << labels.size() << '\n';
+  ++sighting_count_;
 }
 
 void SensorLogWriter::finish() {
@@ -167,6 +188,7 @@ void SensorLogWriter::finish() {
   closeChecked(scans_, partial_ / "scans.csv");
   closeChecked(poses_, partial_ / "poses.csv");
   closeChecked(soil_, partial_ / "soil.csv");
+  closeChecked(sightings_, partial_ / kSightings);
 
   const json manifest = {
       {"format", kFormat},
@@ -183,7 +205,9 @@ void SensorLogWriter::finish() {
        {{"file", "soil.csv"},
         {"rows", soil_rows_},
         {"grid", soil_grid_ ? gridToJson(*soil_grid_) : json(nullptr)},
-        {"legend", legend_}}},
+        {"legend", legend_},
+        {"sightings", {{"file", kSightings}, {"count", sighting_count_}}}}},
+      {"prior", has_prior_ ? json{{"file", kPrior}, {"format", "tpmap"}} : json(nullptr)},
       {"meta", meta_}};
   std::ofstream out(partial_ / kManifest, std::ios::binary);
   out << manifest.dump(2) << '\n';
@@ -202,6 +226,13 @@ SensorLogReader::SensorLogReader(fs::path dir) : dir_(normalizedDir(dir)) {
   readScans();
   readPoses();
   readSoil();
+  readSightings();
+  if (manifest_.contains("prior") && !manifest_.at("prior").is_null()) {
+    prior_file_ = dir_ / kPrior;
+    if (!fs::is_regular_file(*prior_file_))
+      throw InputError((dir_ / kManifest).string() + ": prior: " + prior_file_->string() +
+                       " is missing");
+  }
 }
 
 void SensorLogReader::readManifest() {
@@ -227,9 +258,10 @@ void SensorLogReader::readManifest() {
 namespace {
 // Reads `name`.csv row by row and checks that it has as many rows as the manifest promises.
 void readSection(const json& manifest, const fs::path& dir, const char* name, const char* count_key,
-                 const std::string& header, const std::function<void(const CsvRow&)>& row) {
+                 const std::string& header, const std::function<void(const CsvRow&)>& row,
+                 const char* file_name = nullptr) {
   const std::string where = (dir / kManifest).string() + ": " + name + "." + count_key;
-  const fs::path file = dir / (std::string(name) + ".csv");
+  const fs::path file = dir / (file_name ? std::string(file_name) : std::string(name) + ".csv");
   std::size_t promised = 0;
   try {
     promised = manifest.at(name).at(count_key).get<std::size_t>();
@@ -285,13 +317,69 @@ void SensorLogReader::readSoil() {
     // Bit equality on purpose: one sighting's rows carry the very same printed stamp.
     if (soil_.empty() || soil_.back().stamp_s != stamp) soil_.push_back({stamp, {}});
     soil_.back().labels.emplace_back(cell, label);
+    soil_row_stamps_.push_back(stamp);
+    soil_rows_list_.emplace_back(cell, label);
   });
+  soil_rows_ = soil_rows_list_.size();
+}
+
+void SensorLogReader::readSightings() {
+  const json& soil = manifest_.at("soil");
+  if (!soil.contains("sightings")) return;  // an older log: soil() is all there is
+  if (soil.at("sightings").value("file", "") != kSightings)
+    throw InputError((dir_ / kManifest).string() + ": soil.sightings.file is not " + kSightings);
+  std::size_t next = 0;
+  readSection(
+      soil, dir_, "sightings", "count", kSightingsHeader,
+      [&](const CsvRow& row) {
+        const double stamp = row.real(0);
+        const std::size_t rows = row.get<std::size_t>(1);
+        if (rows == 0 || rows > soil_rows_ - next)
+          row.fail("rows " + std::to_string(rows) + ": soil.csv has " +
+                   std::to_string(soil_rows_ - next) + " rows left");
+        SoilSighting s{stamp, {}};
+        for (std::size_t i = next; i < next + rows; ++i) {
+          if (soil_row_stamps_[i] != stamp)  // bit equality: both printed from the same double
+            row.fail("soil.csv row " + std::to_string(i + 2) + " has another stamp");
+          s.labels.push_back(soil_rows_list_[i]);
+        }
+        next += rows;
+        sightings_.push_back(std::move(s));
+      },
+      kSightings);
+  has_sightings_ = true;
+  if (next != soil_rows_)
+    throw InputError((dir_ / kSightings).string() + ": covers " + std::to_string(next) +
+                     " of soil.csv's " + std::to_string(soil_rows_) + " rows");
 }
 
 namespace {
+
+// PCL 1.13 trusts a header's layout: a field past the end of the point, or fewer data bytes than
+// width x height x point_step, makes fromPCLPointCloud2 read past the buffer (found by the PCD
+// fuzzer, tests/fuzz). Every reader of the blob may rely on both after this.
+void checkPcdLayout(const pcl::PCLPointCloud2& blob, const std::string& file) {
+  for (const pcl::PCLPointField& f : blob.fields) {
+    const std::uint64_t size = std::uint64_t(pcl::getFieldSize(f.datatype)) * f.count;
+    if (size == 0 || std::uint64_t(f.offset) + size > blob.point_step)
+      throw InputError(file + ": corrupt PCD file (field '" + f.name + "' at byte " +
+                       std::to_string(f.offset) + " with " + std::to_string(size) +
+                       " bytes does not fit a point of " + std::to_string(blob.point_step) +
+                       " bytes)");
+  }
+  const std::uint64_t points = std::uint64_t(blob.width) * blob.height;
+  if (blob.data.size() / std::max<std::uint64_t>(blob.point_step, 1) < points)
+    throw InputError(file + ": truncated PCD file (" + std::to_string(blob.data.size()) +
+                     " data bytes for " + std::to_string(points) + " points of " +
+                     std::to_string(blob.point_step) + " bytes)");
+}
+
+}  // namespace
+
 // pcl::PCDReader::read() of PCL 1.13 dereferences the first field unchecked and crashes on a
 // header without fields (PCL issue #5854, fixed in 1.14), so the header is vetted first.
-void loadCloud(const std::string& file, pcl::PointCloud<pcl::PointXYZ>& cloud) {
+pcl::PCLPointCloud2 readPcdBlob(const std::string& file, Eigen::Vector4f* sensor_origin,
+                                Eigen::Quaternionf* sensor_orientation) {
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
@@ -301,12 +389,8 @@ void loadCloud(const std::string& file, pcl::PointCloud<pcl::PointXYZ>& cloud) {
   try {
     if (reader.readHeader(file, blob, origin, orientation, pcd_version, data_type, data_idx) < 0)
       throw InputError(file + ": corrupt PCD file (bad header)");
-    for (const std::string name : {"x", "y", "z"})
-      if (std::none_of(blob.fields.begin(), blob.fields.end(), [&](const pcl::PCLPointField& f) {
-            return f.name == name && f.datatype == pcl::PCLPointField::FLOAT32;
-          }))
-        throw InputError(file + ": corrupt PCD file (its header lacks the float field '" + name +
-                         "')");
+    if (blob.fields.empty())
+      throw InputError(file + ": corrupt PCD file (its header has no fields)");
     if (reader.read(file, blob, origin, orientation, pcd_version) < 0)
       throw InputError(file + ": corrupt or truncated PCD file");
   } catch (const InputError&) {
@@ -314,13 +398,27 @@ void loadCloud(const std::string& file, pcl::PointCloud<pcl::PointXYZ>& cloud) {
   } catch (const std::exception& e) {  // pcl::IOException, std::out_of_range from the parser
     throw InputError(file + ": corrupt PCD file (" + e.what() + ")");
   }
+  checkPcdLayout(blob, file);
+  if (sensor_origin) *sensor_origin = origin;
+  if (sensor_orientation) *sensor_orientation = orientation;
+  return blob;
+}
+
+namespace {
+void loadCloud(const std::string& file, pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  const pcl::PCLPointCloud2 blob =
+      readPcdBlob(file, &cloud.sensor_origin_, &cloud.sensor_orientation_);
+  for (const std::string name : {"x", "y", "z"})
+    if (std::none_of(blob.fields.begin(), blob.fields.end(), [&](const pcl::PCLPointField& f) {
+          return f.name == name && f.datatype == pcl::PCLPointField::FLOAT32;
+        }))
+      throw InputError(file + ": corrupt PCD file (its header lacks the float field '" + name +
+                       "')");
   // fromPCLPointCloud2 of PCL 1.13 takes &cloud[0] of an empty cloud (undefined behaviour).
   if (blob.width * blob.height == 0)
     cloud.clear();
   else
     pcl::fromPCLPointCloud2(blob, cloud);
-  cloud.sensor_origin_ = origin;
-  cloud.sensor_orientation_ = orientation;
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "sample_stats.hpp"
+#include "tp/io/atomic_file.hpp"
 
 namespace tp::sim {
 
@@ -66,9 +67,10 @@ json runSummary(const RunResult& r, const std::string& commit) {
           {"commit", commit}};
 }
 
+// Written whole to a temporary name and renamed; a failed write (a full disk) throws.
 void writeTrajectoryCsv(const RunResult& r, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  out << "t_s,x_m,y_m,yaw_rad,speed_mps,curvature_1pm,z_m,pitch_rad,roll_rad,cross_track_m\n";
+  std::string out =
+      "t_s,x_m,y_m,yaw_rad,speed_mps,curvature_1pm,z_m,pitch_rad,roll_rad,cross_track_m\n";
   char line[256];
   for (const TrajectorySample& s : r.trajectory) {
     // %.17g: the CSV holds the doubles exactly, so two runs can be compared byte for byte.
@@ -76,8 +78,9 @@ void writeTrajectoryCsv(const RunResult& r, const std::filesystem::path& file) {
                   "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.t, s.pose.x,
                   s.pose.y, s.pose.yaw, s.speed_mps, s.curvature, s.z, s.pitch, s.roll,
                   s.cross_track_m);
-    out << line;
+    out += line;
   }
+  writeFileAtomically(file, out);
 }
 
 }  // namespace tp::sim

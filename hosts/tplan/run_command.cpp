@@ -81,7 +81,7 @@ Action addRunCommand(CLI::App& app) {
     const nlohmann::json summary = sim::runSummary(r, build::kGitCommit);
     if (!o->out.empty()) {
       hosts::OutputDirectory out(o->out);
-      std::ofstream(out.path("summary.json")) << summary.dump(2) << "\n";
+      out.write("summary.json", summary.dump(2) + "\n");
       sim::writeTrajectoryCsv(r, out.path("trajectory.csv"));
       sim::writeRunFigures(sim, r, out.staging());
       viewer::writeRunViewData(sim, r, config.vehicle, out.staging());

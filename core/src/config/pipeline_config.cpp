@@ -130,8 +130,15 @@ void Loader::readMap(const std::vector<YamlEntry>& top, const SourceMark& root_m
     diags.error(type_it->value.mark(), msg);
     return;
   }
+  const std::size_t before = diags.size();
   config.map.params = validateSection(entries, t->schema, e->value.mark(), "map (" + t->type + ")",
                                       diags, {"type"});
+  if (diags.size() != before || !t->check) return;
+  try {
+    t->check(config.map.params);
+  } catch (const InputError& ex) {
+    diags.error(e->value.mark(), "map (" + t->type + "): " + ex.what());
+  }
 }
 
 std::optional<PluginSlot> Loader::readSlot(const YamlNode& node, PluginKind kind,

@@ -38,6 +38,12 @@ void spliceInclude(const YamlNode& value, const std::string& what, Diagnostics& 
     diags.error(value.mark(), "include cycle: '" + target.string() + "' includes itself");
     return;
   }
+  // A device or a FIFO (/dev/zero, /dev/stdin) would be read forever.
+  if (fs::exists(target, ec) && !fs::is_regular_file(target, ec)) {
+    diags.error(value.mark(),
+                "'include' of " + what + ": '" + target.string() + "' is not a regular file");
+    return;
+  }
   YamlNode included = loadYamlFile(target, diags);
   if (!included.node) return;
   if (!included.node.IsMap()) {

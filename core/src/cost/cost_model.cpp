@@ -4,6 +4,7 @@
 #include <set>
 
 #include "tp/diagnostics.hpp"
+#include "tp/plugins/plugin_registry.hpp"
 
 namespace tp {
 
@@ -168,7 +169,15 @@ RegionChanges CostModel::update(TerrainMap& map) {
     for (const auto& r : l.reads) in.add(map.dirty(r)), consumed.insert(r);
     if (in.empty()) continue;
     const RegionSet regions = in.grown(terms_[i].term->reach(), map.geometry().full());
-    for (const CellRegion& region : regions.regions()) terms_[i].term->update(map, region);
+    try {
+      for (const CellRegion& region : regions.regions()) terms_[i].term->update(map, region);
+    } catch (const std::exception& e) {
+      // The layers are half-written now: the caller must not plan on them (it stops).
+      throw PluginError("cost term '" + terms_[i].name + "' update failed: " + e.what());
+    } catch (...) {
+      throw PluginError("cost term '" + terms_[i].name +
+                        "' update failed: a non-standard exception");
+    }
     for (const auto& w : l.writes) {
       map.markDirty(w, regions);  // downstream terms see it in this same pass
       changed[w].add(regions);

@@ -80,7 +80,9 @@ double EdgeEvaluator::poseIntegrand(const OrientedPose& p, EdgeEvaluation& out, 
       out.reason = r.reason;
       out.at_s = s;
     }
-    v += t.weight * r.cost;
+    // NaN is what a term says where it cannot tell (as a raster term's NaN cell): unknown, not
+    // free, and never a NaN in J that no comparison would catch.
+    v += t.weight * (std::isnan(r.cost) ? unknown_cost_ : r.cost);
   }
   return v;
 }

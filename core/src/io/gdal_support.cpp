@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "tp/diagnostics.hpp"
+#include "tp/io/map_source.hpp"
 
 namespace tp::gdal {
 namespace fs = std::filesystem;
@@ -15,8 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Far beyond any map we plan on; refusing it beats a std::bad_alloc from a bogus header.
-constexpr std::size_t kMaxCells = std::size_t(1) << 30;
 
 // Owns what GDALWarpOperation borrows, so that an exception cannot leak it.
 struct WarpSetup {
@@ -64,9 +63,11 @@ DatasetPtr openRaster(const fs::path& file) {
       GDALDataset::Open(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
   if (!ds) throw InputError(file.string() + ": cannot read raster: " + lastError());
   if (ds->GetRasterCount() < 1) throw InputError(file.string() + ": raster has no band");
-  if (std::size_t(ds->GetRasterXSize()) * std::size_t(ds->GetRasterYSize()) > kMaxCells)
+  // Refused from the header, before a pixel is read: a bogus size must not become bad_alloc.
+  if (std::int64_t(ds->GetRasterXSize()) * ds->GetRasterYSize() > kMaxMapCells)
     throw InputError(file.string() + ": raster too large (" + std::to_string(ds->GetRasterXSize()) +
-                     " x " + std::to_string(ds->GetRasterYSize()) + " pixels)");
+                     " x " + std::to_string(ds->GetRasterYSize()) + " pixels); allowed [1, " +
+                     std::to_string(kMaxMapCells) + "] cells");
   return ds;
 }
 

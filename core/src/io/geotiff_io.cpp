@@ -7,6 +7,7 @@
 #include "tp/diagnostics.hpp"
 #include "tp/io/atomic_file.hpp"
 #include "tp/io/crs.hpp"
+#include "tp/io/map_source.hpp"
 
 namespace tp {
 namespace fs = std::filesystem;
@@ -29,8 +30,16 @@ void checkOptions(const DemReadOptions& o, const fs::path& file) {
 GridGeometry resampledGrid(const GridGeometry& native, double resolution, const fs::path& file) {
   const Eigen::Vector2d extent = native.size();
   // The epsilon keeps 30 m / 10 m = 2.9999999 from losing a whole row.
-  const int nx = int(std::floor(extent.x() / resolution + 1e-9));
-  const int ny = int(std::floor(extent.y() / resolution + 1e-9));
+  const double fx = std::floor(extent.x() / resolution + 1e-9);
+  const double fy = std::floor(extent.y() / resolution + 1e-9);
+  // Checked in double: a tiny resolution over a large raster must not overflow an int.
+  if (fx * fy > double(kMaxMapCells))
+    throw InputError(file.string() + ": resolution_m " + std::to_string(resolution) +
+                     " m over the raster's " + std::to_string(extent.x()) + " x " +
+                     std::to_string(extent.y()) + " m gives " + std::to_string(fx) + " x " +
+                     std::to_string(fy) + " cells; allowed [1, " + std::to_string(kMaxMapCells) +
+                     "] cells");
+  const int nx = int(fx), ny = int(fy);
   if (nx < 1 || ny < 1)
     throw InputError(file.string() + ": requested resolution " + std::to_string(resolution) +
                      " m is larger than the raster (" + std::to_string(extent.x()) + " x " +

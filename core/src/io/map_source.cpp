@@ -89,7 +89,7 @@ SizeRange sizeRange(const ParamValues& v, const std::string& name) {
   return {r[0], r[1]};
 }
 
-TerrainMap buildSynthetic(const ParamValues& v, const fs::path&, std::uint64_t run_seed) {
+SyntheticTerrainParams syntheticParams(const ParamValues& v, std::uint64_t run_seed) {
   SyntheticTerrainParams p;
   p.cells_x = int(v.integer("cells_x"));
   p.cells_y = int(v.integer("cells_y"));
@@ -122,8 +122,14 @@ TerrainMap buildSynthetic(const ParamValues& v, const fs::path&, std::uint64_t r
   p.fence_height_m = v.number("fence_height_m");
   p.depression_radius_m = sizeRange(v, "depression_radius_m");
   p.depression_depth_m = sizeRange(v, "depression_depth_m");
-  return generateSyntheticTerrain(p);
+  return p;
 }
+
+TerrainMap buildSynthetic(const ParamValues& v, const fs::path&, std::uint64_t run_seed) {
+  return generateSyntheticTerrain(syntheticParams(v, run_seed));
+}
+
+void checkSynthetic(const ParamValues& v) { validateSyntheticTerrainParams(syntheticParams(v, 1)); }
 
 // ---- files ----
 
@@ -199,11 +205,17 @@ ParamValues completed(const ParamValues& given, const ParamSchema& schema) {
 const std::vector<MapSourceType>& mapSourceTypes() {
   static const std::vector<MapSourceType> types{
       {"synthetic", "procedural world: Perlin elevation, soil patches, obstacles",
-       syntheticSchema(), buildSynthetic},
-      {"files", "DEM raster with optional soil-label raster and map_server occupancy map",
-       filesSchema(), buildFiles},
-      {"native", "native binary map cache (every layer, fast to load)", nativeSchema(),
-       buildNative},
+       syntheticSchema(), buildSynthetic, checkSynthetic},
+      {"files",
+       "DEM raster with optional soil-label raster and map_server occupancy map",
+       filesSchema(),
+       buildFiles,
+       {}},
+      {"native",
+       "native binary map cache (every layer, fast to load)",
+       nativeSchema(),
+       buildNative,
+       {}},
   };
   return types;
 }

@@ -11,12 +11,11 @@
 
 #include "tp/diagnostics.hpp"
 #include "tp/geometry/grid_crossings.hpp"
+#include "tp/io/map_source.hpp"
 
 namespace tp {
 
 namespace {
-
-constexpr std::size_t kMaxCells = std::size_t(1) << 28;
 
 // Independent streams from one seed (splitmix64: every bit of the seed reaches every stream).
 std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
@@ -334,8 +333,10 @@ void validateObstacleMix(const SyntheticTerrainParams& p) {
 
 void validateSyntheticTerrainParams(const SyntheticTerrainParams& p) {
   check(p.cells_x >= 1 && p.cells_y >= 1, "cells_x and cells_y must be >= 1");
-  check(std::size_t(p.cells_x) * std::size_t(p.cells_y) <= kMaxCells,
-        "cells_x * cells_y must be <= 2^28");
+  check(std::int64_t(p.cells_x) * std::int64_t(p.cells_y) <= kMaxMapCells,
+        "cells_x * cells_y = " + std::to_string(std::int64_t(p.cells_x) * p.cells_y) +
+            " cells is beyond the limit; allowed [1, " + std::to_string(kMaxMapCells) +
+            "] cells (8192 x 8192, about 40 bytes a cell in a planning map)");
   check(std::isfinite(p.resolution_m) && p.resolution_m > 0, "resolution_m must be > 0 m");
   check(p.origin.allFinite(), "origin must be finite");
   check(p.octaves >= 1 && p.octaves <= 16, "octaves must be in [1, 16]");

@@ -41,6 +41,9 @@ LatticeFile parseLatticeFile(const std::string& text, const std::string& source)
     std::string what = e.what();
     if (const auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     throw InputError(source + ":" + lineColumn(text, e.byte) + ": JSON " + what);
+  } catch (const json::exception& e) {
+    // Parses but cannot be represented, e.g. a number beyond a double's range (out_of_range).
+    throw InputError(source + ": JSON " + e.what());
   }
   if (lattice_formats::isSmac(j)) return lattice_formats::fromSmac(j, source);
   if (lattice_formats::isNative(j)) return lattice_formats::fromNative(j, source);

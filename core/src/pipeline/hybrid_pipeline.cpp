@@ -32,6 +32,17 @@ void append(Path& head, const Path& tail, std::size_t from) {
   }
 }
 
+// What a plugin threw, for the stop message.
+std::string thrown() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "a non-standard exception";
+  }
+}
+
 }  // namespace
 
 HybridParams HybridParams::from(const ParamValues& v) {
@@ -106,7 +117,14 @@ TickResult HybridPipeline::tick(double, const Pose2& vehicle,
                                 const std::vector<MapChange>& changes) {
   const auto t0 = Clock::now();
   TickResult r;
-  const std::vector<CellRegion> changed = fuse(changes, r);
+  std::vector<CellRegion> changed;
+  try {
+    changed = fuse(changes, r);
+  } catch (...) {
+    // A cost term or a planner failed on the change: the costs or the plugin's state no
+    // longer match the map, so nothing ahead can be trusted. The vehicle stops.
+    stop({PlanOutcome::plugin_failed, "the map update failed: " + thrown()}, r);
+  }
   if (!stopped_) {
     trail_.observe(vehicle);
     advance(vehicle);
@@ -307,7 +325,14 @@ std::string HybridPipeline::tryRepair(const PlanBudget& budget, TickResult& r, b
   if (k >= committed_.size()) return "no lattice state to leave the committed path from";
   if (!p_->evaluator->evaluate(primitiveAlong(committed_, progress_, k)).admissible)
     return "the committed path is blocked before the detour could leave it";
-  const RepairResult repair = p_->local_repairer->repair({committed_[k].pose, budget});
+  RepairResult repair;
+  try {
+    repair = p_->local_repairer->repair({committed_[k].pose, budget});
+  } catch (...) {
+    // A failed repair: the global planner re-seeds (its path is re-checked like any other).
+    return std::string(toString(PlanOutcome::plugin_failed)) +
+           ": the local repairer threw in repair(): " + thrown();
+  }
   for (const auto& [key, value] : repair.stats) r.stats[key] = value;
   unfinished = repair.status.outcome == PlanOutcome::timed_out;
   if (!repair.status.ok())
@@ -347,12 +372,22 @@ PlanResult HybridPipeline::planFrom(const Pose2& from, bool first) {
   const bool short_budget = params_.reseed_iterations && !first;
   request.budget = short_budget ? PlanBudget(params_.reseed_time_s, params_.reseed_iterations)
                                 : PlanBudget(params_.reseed_time_s);
-  PlanResult plan = p_->global_planner->plan(request);
+  PlanResult plan = callPlanner(request);
   if (!plan.status.ok() && short_budget && plan.status.outcome == PlanOutcome::no_path) {
     request.budget = PlanBudget(params_.reseed_time_s);
-    plan = p_->global_planner->plan(request);
+    plan = callPlanner(request);
   }
   return plan;
+}
+
+PlanResult HybridPipeline::callPlanner(const PlanRequest& request) {
+  try {
+    return p_->global_planner->plan(request);
+  } catch (...) {
+    PlanResult failed;
+    failed.status = {PlanOutcome::plugin_failed, "the global planner threw in plan(): " + thrown()};
+    return failed;
+  }
 }
 
 // The vehicle has driven where no global path leads out (a pocket a forward-only vehicle
@@ -379,7 +414,12 @@ bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r, P
     return false;
   }
   backbone_ = backbone;
-  p_->local_repairer->setBackbone(backbone_, goal_);
+  try {
+    p_->local_repairer->setBackbone(backbone_, goal_);
+  } catch (...) {
+    stop({PlanOutcome::plugin_failed, "the local repairer threw in setBackbone(): " + thrown()}, r);
+    return false;
+  }
   if (!lead_in.empty()) {
     append(lead_in, backbone, 0);
     backbone = std::move(lead_in);
@@ -389,8 +429,12 @@ bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r, P
   r.path_changed = true;
   const auto t0 = Clock::now();
   const std::size_t k = spliceIndex();
-  if (k < committed_.size())
-    p_->local_repairer->repair({committed_[k].pose, PlanBudget(params_.repair_time_s)});
+  // The priming search only warms the repairer up: if it throws, the next repair does too and
+  // falls back to a re-seed there.
+  if (k < committed_.size()) try {
+      p_->local_repairer->repair({committed_[k].pose, PlanBudget(params_.repair_time_s)});
+    } catch (...) {
+    }
   r.timing_ms["prime"] = msSince(t0);
   return true;
 }

@@ -40,6 +40,20 @@ void assembleOn(AssembledPipeline& p, const PipelineConfig& config,
         registry, *config.local_repairer, plannerContext(config, p, *config.local_repairer));
 }
 
+// A plugin whose onMapUpdate threw holds a state that no longer matches the map: the caller
+// must not plan with it, so the failure names it and goes up as a PluginError.
+template <class Plugin>
+void notify(Plugin& plugin, const std::vector<CellRegion>& regions, const char* what) {
+  try {
+    plugin.onMapUpdate(regions);
+  } catch (const std::exception& e) {
+    throw PluginError(std::string("the ") + what + "'s onMapUpdate failed: " + e.what());
+  } catch (...) {
+    throw PluginError(std::string("the ") + what +
+                      "'s onMapUpdate failed: a non-standard exception");
+  }
+}
+
 }  // namespace
 
 AssembledPipeline assemblePipeline(const PipelineConfig& config, const PluginRegistry& registry,
@@ -80,10 +94,10 @@ RegionChanges applyMapChanges(AssembledPipeline& p, std::map<std::string, double
   const std::vector<CellRegion> regions = distinctRegions(changed);
   double global_ms = 0.0, repairer_ms = 0.0;
   if (!regions.empty()) {
-    if (p.global_planner) p.global_planner->onMapUpdate(regions);
+    if (p.global_planner) notify(*p.global_planner, regions, "global planner");
     global_ms = msSince(t1);
     const auto t2 = SteadyClock::now();
-    if (p.local_repairer) p.local_repairer->onMapUpdate(regions);
+    if (p.local_repairer) notify(*p.local_repairer, regions, "local repairer");
     repairer_ms = msSince(t2);
   }
   if (timing_ms) {

@@ -5,7 +5,7 @@
 
 namespace tp {
 namespace {
-constexpr std::array<std::pair<PlanOutcome, const char*>, 9> kNames{{
+constexpr std::array<std::pair<PlanOutcome, const char*>, 10> kNames{{
     {PlanOutcome::success, "success"},
     {PlanOutcome::start_off_map, "start_off_map"},
     {PlanOutcome::goal_off_map, "goal_off_map"},
@@ -15,6 +15,7 @@ constexpr std::array<std::pair<PlanOutcome, const char*>, 9> kNames{{
     {PlanOutcome::timed_out, "timed_out"},
     {PlanOutcome::cancelled, "cancelled"},
     {PlanOutcome::invalid_input, "invalid_input"},
+    {PlanOutcome::plugin_failed, "plugin_failed"},
 }};
 }  // namespace
 

@@ -60,6 +60,15 @@ void checkCrossFields(const LidarParams& p, const Where& where) {
          number(p.horizontal_resolution_deg) + " deg must divide horizontal_fov_deg " +
              number(p.horizontal_fov_deg) + " deg into a whole number of steps (it gives " +
              number(steps) + ")");
+  // The largest real spinning LiDARs give ~5e5 points a revolution (128 x 3600); beyond 2^20
+  // rays a scan is a typo, and would take seconds and gigabytes per scan.
+  constexpr double kMaxRaysPerScan = 1 << 20;
+  if (const double rays = double(p.channels) * std::round(steps); rays > kMaxRaysPerScan)
+    fail(where, "horizontal_resolution_deg",
+         "channels x horizontal_fov_deg / horizontal_resolution_deg = " +
+             std::to_string(p.channels) + " x " + number(std::round(steps)) + " = " + number(rays) +
+             " rays a scan, beyond the limit of " + number(kMaxRaysPerScan) +
+             " (fewer channels or a coarser horizontal_resolution_deg)");
   if (p.min_range_m >= p.max_range_m)
     fail(where, "min_range_m",
          number(p.min_range_m) + " m must be < max_range_m (" + number(p.max_range_m) + " m)");

@@ -21,6 +21,10 @@ struct MapSourceSpec {
   std::filesystem::path base_dir;  // relative file names are resolved against this
 };
 
+// The most cells a map may have (8192 x 8192): a planning map holds about ten float layers, so
+// this is about 2.7 GB already; larger asks are refused before anything is allocated.
+inline constexpr std::int64_t kMaxMapCells = std::int64_t(1) << 26;
+
 // A built-in way to obtain a TerrainMap. Map sources are core, not plugins: every host needs
 // them and they have no planning policy in them.
 struct MapSourceType {
@@ -31,6 +35,9 @@ struct MapSourceType {
   std::function<TerrainMap(const ParamValues& params, const std::filesystem::path& base_dir,
                            std::uint64_t run_seed)>
       build;
+  // Cross-field checks that need no file (sizes, sums); throws InputError naming the
+  // parameters. Run at validation, so that `tplan validate` refuses what build() would.
+  std::function<void(const ParamValues& params)> check;
 };
 
 const std::vector<MapSourceType>& mapSourceTypes();

@@ -102,6 +102,7 @@ class HybridPipeline {
   std::string recheckLatticePath(const Path& path) const;
   bool reseed(const Pose2& from, TickResult& r, bool first);
   PlanResult planFrom(const Pose2& from, bool first);
+  PlanResult callPlanner(const PlanRequest& request);  // a throw becomes plugin_failed
   bool backtrack(const Pose2& vehicle, TickResult& r);
   bool adopt(Path backbone, const Pose2& vehicle, TickResult& r, Path lead_in = {});
   void stop(PlanStatus why, TickResult& r);

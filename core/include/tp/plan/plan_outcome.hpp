@@ -17,6 +17,7 @@ enum class PlanOutcome {
   timed_out,
   cancelled,
   invalid_input,
+  plugin_failed,  // a plugin threw: the pipeline stops or falls back (docs/reliability.md)
 };
 
 const char* toString(PlanOutcome o);

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# scripts/fuzz.sh [SECONDS] [BUILD_DIR]: configures BUILD_DIR (default build-fuzz) with clang 14
+# and TP_FUZZ=ON, builds the fuzzers, makes their seed corpora and runs each for SECONDS
+# (default 30), one after the other. Fails when any fuzzer finds a crash, a leak, a hang
+# (-timeout) or a sanitizer report; the input is in BUILD_DIR/fuzz-artifacts/<fuzzer>/.
+set -euo pipefail
+seconds=${1:-30}
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${2:-$root/build-fuzz}
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DTP_FUZZ=ON -DTP_BUILD_TESTS=OFF -DTP_BUILD_BENCH=OFF
+fi
+cmake --build "$build" --target tp_fuzzers -j2
+corpus=$build/fuzz-corpus
+bash "$root/tests/fuzz/make_corpus.sh" "$build" "$corpus"
+failed=()
+for name in config vehicle soil_table dem map_server native_map lattice sensor_log pcd; do
+  artifacts=$build/fuzz-artifacts/$name
+  work=$build/fuzz-work/$name  # what the fuzzer finds new; the seeds stay as made
+  mkdir -p "$artifacts" "$work" "$corpus/$name"
+  echo "== $name: $seconds s"
+  if ! "$build/bin/${name}_fuzzer" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2560 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+    "$work" "$corpus/$name" >"$build/fuzz-$name.log" 2>&1; then
+    failed+=("$name")
+    tail -n 40 "$build/fuzz-$name.log"
+  else
+    grep -E "stat::number_of_executed_units|cov:" "$build/fuzz-$name.log" | tail -n 2
+  fi
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzzers with findings: ${failed[*]} (inputs in $build/fuzz-artifacts/)"
+  exit 1
+fi
+echo "every fuzzer ran $seconds s without a finding"
