@@ -36,6 +36,12 @@ struct CommandResult {
 };
 CommandResult runCommand(const std::string& command);
 
+// The simulator's small scenario: a 30 m x 16 m synthetic loam world with Perlin relief of
+// `amplitude_m` ("0.3"; "0.0" is flat) and no obstacles, the Jackal, the paper's three cost
+// terms, Dubins on the 0.5 m x 16 lattice, VD-RRT* and VD-D* Lite on iteration budgets (so
+// runs repeat bit for bit), from (3, 8) to (26, 8); `simulation` is the simulation: section.
+std::string smallJackalScenario(const std::string& amplitude_m, const std::string& simulation);
+
 // A vehicle file's text: a Jackal-sized differential-drive test car (R_min 0.5 m), for tests
 // that write their own vehicle.yaml.
 extern const char* const kVehicle;

@@ -18,24 +18,7 @@ namespace {
 // A 30 m x 16 m world of loam, the Jackal and the paper's hybrid. Budgets are iteration caps
 // and generous clocks, so that a run is the same on a loaded machine or under ASan.
 std::string config(const std::string& extra = "") {
-  const std::string src = test::sourceDir();
-  return "seed: 3\nvehicle: {include: " + src + "/configs/vehicles/jackal.yaml}\n" +
-         "map: {type: synthetic, cells_x: 300, cells_y: 160, resolution_m: 0.1, "
-         "amplitude_m: 0.3, obstacle_density: 0.0, soil_labels: [loam], soil_fractions: [1]}\n"
-         "cost_terms:\n"
-         "  - {type: soil_bekker, table: " +
-         src +
-         "/configs/soils/paper.yaml}\n"
-         "  - {type: slope}\n"
-         "  - {type: attitude}\n"
-         "primitives: {type: dubins, lattice_resolution_m: 0.5, heading_bins: 16}\n"
-         "global_planner: {type: vd_rrt_star, max_iterations: 3000}\n"
-         "local_repairer: {type: vd_dstar_lite, horizon_m: 15}\n"
-         "hybrid: {repair_time_s: 30, reseed_time_s: 60, repair_slice_s: 30, "
-         "repair_slice_iterations: 384}\n"
-         "start: [3.0, 8.0, 0.0]\ngoal: [26.0, 8.0, 0.0]\n"
-         "simulation: {oracle: true}\n" +
-         extra;
+  return test::smallJackalScenario("0.3", "{oracle: true}") + extra;
 }
 
 struct Loaded {
