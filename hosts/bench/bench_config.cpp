@@ -10,6 +10,7 @@
 #include "sim_settings.hpp"
 #include "tp/config/schema_validation.hpp"
 #include "tp/config/yaml_source.hpp"
+#include "tp/io/map_source.hpp"
 
 namespace tp::bench {
 
@@ -51,6 +52,11 @@ MapsSpec MapsSpec::fromParams(const ParamValues& v) {
   if (m.density_min > m.density_max)
     throw InputError(positionOf(v, "obstacle_density") +
                      "maps.obstacle_density: [min, max] with min <= max, in [0, 0.5] (1)");
+  if (std::int64_t(m.cells_x) * m.cells_y > kMaxMapCells)
+    throw InputError(positionOf(v, "cells_x") + "maps.cells_x * maps.cells_y = " +
+                     std::to_string(std::int64_t(m.cells_x) * m.cells_y) +
+                     " cells is beyond the limit; allowed [1, " + std::to_string(kMaxMapCells) +
+                     "] cells (a map's planning layers take ~40 bytes a cell)");
   return m;
 }
 
@@ -400,6 +406,15 @@ BenchConfig loadBenchConfig(const fs::path& file, PluginRegistry& registry) {
       b.rows.push_back(std::move(row));
     }
   }
+  // The paper's protocol is 4 000 trials (~10 s each): a million is a typo, not a benchmark.
+  constexpr double kMaxTrials = 1e6;
+  if (const double trials = double(b.maps.count) * b.pairs.per_map * double(b.rows.size());
+      trials > kMaxTrials)
+    diags.error(b.maps.where,
+                "maps.count x pairs.per_map x planners (x sweep variants) = " +
+                    std::to_string(b.maps.count) + " x " + std::to_string(b.pairs.per_map) + " x " +
+                    std::to_string(b.rows.size()) + " trials is beyond the limit of " +
+                    std::to_string(std::int64_t(kMaxTrials)));
   diags.throwIfAny();
   b.hash = fnv1aHex(benchText(b));
   return b;

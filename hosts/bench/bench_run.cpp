@@ -24,7 +24,7 @@ std::vector<std::vector<PosePair>> drawAllPairs(const BenchConfig& b,
     if (!quiet)
       std::fprintf(stderr, "placing the start-goal pairs on map %d/%zu (seed %llu)\n", m.index + 1,
                    maps.size(), static_cast<unsigned long long>(m.seed));
-    pairs.push_back(drawPairsOnTruth(b, m, registry));
+    pairs.push_back(drawAdmissiblePairs(b, m, registry));
   }
   return pairs;
 }

@@ -80,8 +80,8 @@ PipelineConfig trialConfig(const PipelineConfig& row, const MapsSpec& maps, cons
   return c;
 }
 
-std::vector<PosePair> drawPairsOnTruth(const BenchConfig& bench, const MapDraw& map,
-                                       const PluginRegistry& registry) {
+std::vector<PosePair> drawAdmissiblePairs(const BenchConfig& bench, const MapDraw& map,
+                                          const PluginRegistry& registry) {
   PipelineConfig c = trialConfig(bench.base, bench.maps, map);
   c.primitives.reset();
   c.global_planner.reset();

@@ -39,8 +39,8 @@ PipelineConfig trialConfig(const PipelineConfig& row, const MapsSpec& maps, cons
 // evaluator admits it on the TRUE world (the footprint clear of obstacles and lethal cells, the
 // attitude within limits) and on the PRIOR the planner starts from (a coarse survey can make a
 // drivable pose look lethal; a trial from there measures the prior, not the planner).
-std::vector<PosePair> drawPairsOnTruth(const BenchConfig& bench, const MapDraw& map,
-                                       const PluginRegistry& registry);
+std::vector<PosePair> drawAdmissiblePairs(const BenchConfig& bench, const MapDraw& map,
+                                          const PluginRegistry& registry);
 
 // One closed-loop run of the protocol. Global order: map-major, then pair, then row; trial k
 // belongs to shard k mod N.

@@ -18,7 +18,7 @@ TrialSpec trialFor(const BenchConfig& b, const TrialKey& key, const PluginRegist
   t.row = std::size_t(b.findRow(key.row) - b.rows.data());
   t.index = trialIndex(b, key);
   t.run_seed = runSeed(t.map, key.pair);
-  t.poses = poses ? *poses : drawPairsOnTruth(b, t.map, registry).at(std::size_t(key.pair));
+  t.poses = poses ? *poses : drawAdmissiblePairs(b, t.map, registry).at(std::size_t(key.pair));
   return t;
 }
 

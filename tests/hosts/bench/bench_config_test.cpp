@@ -132,6 +132,18 @@ TEST_F(BenchConfigTest, ReversedRangesAndDuplicateNamesAreErrors) {
   EXPECT_THAT(e, HasSubstr("a second planner named 'hybrid'"));
 }
 
+// Absurd sizes are refused when the bench is loaded, before a map is built or a trial runs.
+TEST_F(BenchConfigTest, AbsurdTrialCountsAndMapSizesAreRefusedWithTheLimit) {
+  const std::string many = error(test::tinyBench("", 100000, 100000));
+  EXPECT_THAT(many, HasSubstr("100000 x 100000 x "));
+  EXPECT_THAT(many, HasSubstr("trials is beyond the limit of 1000000"));
+  std::string huge = test::tinyBench();
+  huge.replace(huge.find("cells_x: 120"), 12, "cells_x: 32768");
+  huge.replace(huge.find("cells_y: 120"), 12, "cells_y: 32768");
+  const std::string big = error(huge);
+  EXPECT_THAT(big, HasSubstr("maps.cells_x * maps.cells_y = 1073741824 cells is beyond the limit"));
+}
+
 TEST_F(BenchConfigTest, MalformedYamlIsASyntaxErrorWithPosition) {
   const std::string e = error("name: x\nmaps: {count: [1\n");
   EXPECT_THAT(e, MatchesRegex(".*bench.yaml:[0-9]+:[0-9]+: YAML syntax error.*"));

@@ -96,7 +96,7 @@ TEST_F(TrialListTest, PairsAreOnNonLethalCellsOfTheTrueWorld) {
   const BenchConfig b = load(test::tinyBench("", 2, 4));  // 8 pairs on two 12 m maps
   const auto maps = drawMaps(b.maps);
   for (const MapDraw& m : maps) {
-    const auto pairs = drawPairsOnTruth(b, m, registry_);
+    const auto pairs = drawAdmissiblePairs(b, m, registry_);
     ASSERT_EQ(pairs.size(), 4u);
     PipelineConfig c = trialConfig(b.base, b.maps, m);
     const sim::Simulation sim(c, registry_);
@@ -122,7 +122,7 @@ TEST_F(TrialListTest, TrialOrderIsMapPairRowAndDeterministic) {
   const BenchConfig b = load(test::tinyBench("", 2, 3));
   const auto maps = drawMaps(b.maps);
   std::vector<std::vector<PosePair>> pairs;
-  for (const MapDraw& m : maps) pairs.push_back(drawPairsOnTruth(b, m, registry_));
+  for (const MapDraw& m : maps) pairs.push_back(drawAdmissiblePairs(b, m, registry_));
   const auto trials = trialList(b, maps, pairs);
   ASSERT_EQ(trials.size(), 2u * 3u * 2u);
   for (std::size_t k = 0; k < trials.size(); ++k) {
@@ -141,7 +141,7 @@ TEST_F(TrialListTest, TrialOrderIsMapPairRowAndDeterministic) {
   EXPECT_EQ(trials[7].key(b), "1:0:rrt_star_geom");
   EXPECT_EQ(trials[7].id(b), "1-0-rrt_star_geom");
   std::vector<std::vector<PosePair>> again;
-  for (const MapDraw& m : maps) again.push_back(drawPairsOnTruth(b, m, registry_));
+  for (const MapDraw& m : maps) again.push_back(drawAdmissiblePairs(b, m, registry_));
   EXPECT_EQ(again[1][2].goal.y, pairs[1][2].goal.y);
 }
 
