@@ -66,6 +66,26 @@ class EdgeEvaluatorTest : public ::testing::Test {
     terms_.push_back({"fix", lambda, 0.0, plugin("fixture_layers", p)});
   }
 
+  // Every kind of term at once: a raster term (slope), a pose term (attitude, unknown ground not
+  // lethal) and the fixture's raster term on the elevation.
+  void useEveryTermKind() {
+    terms_.push_back({"slope", 2.0, 1.5, plugin("slope")});
+    terms_.push_back({"attitude", 3.0, 0.0, plugin("attitude", [] {
+                        ParamValues p;
+                        p.set("unknown_is_lethal", false);
+                        return p;
+                      }())});
+    useFixtureCost(0.7);
+  }
+
+  // Smooth relief, slopes up to ~0.25: J varies along an edge and most edges are admissible.
+  void smoothRelief() {
+    FloatLayer& z = map_.floatLayer(layers::kElevation);
+    for (int iy = 0; iy < z.ny(); ++iy)
+      for (int ix = 0; ix < z.nx(); ++ix)
+        z(ix, iy) = float(0.3 * std::sin(0.09 * ix) * std::cos(0.07 * iy));
+  }
+
   const EdgeEvaluator& evaluator() {
     model_ = CostModel(terms_, map_, FusionParams{1e9, 0.0});
     model_.updateAll(map_);
@@ -95,22 +115,19 @@ TEST_F(EdgeEvaluatorTest, OnFlatCostFreeGroundJIsTheLength) {
 
 TEST_F(EdgeEvaluatorTest, JIsNeverBelowTheLength) {
   std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> h(0.0, 0.3);
-  for (float& v : map_.floatLayer(layers::kElevation).data()) v = float(h(rng));
-  terms_.push_back({"slope", 2.0, 1.5, plugin("slope")});
-  terms_.push_back({"attitude", 3.0, 0.0, plugin("attitude", [] {
-                      ParamValues p;
-                      p.set("unknown_is_lethal", false);
-                      return p;
-                    }())});
-  useFixtureCost(0.7);
+  smoothRelief();
+  useEveryTermKind();
   const auto& e = evaluator();
+  int checked = 0;
   for (int i = 0; i < 300; ++i) {
     const auto r = e.evaluate(randomPrimitive(rng, {0.0, 0.0, 0.1 * i}));
+    checked += r.admissible;
     if (r.admissible) {
       EXPECT_GE(r.cost, r.length * (1 - 1e-12));
+      EXPECT_GT(r.cost, r.length);  // the relief costs something on every edge
     }
   }
+  EXPECT_GT(checked, 150);  // the property was checked on many edges, not vacuously
 }
 
 // An independent reference for a cell-wise constant field: walk the primitive in small steps
@@ -235,18 +252,8 @@ TEST_F(EdgeEvaluatorTest, LethalTerrainAndSteepGroundAreRejected) {
 TEST_F(EdgeEvaluatorTest, ACostLimitChangesNothingBelowItAndStopsAboveIt) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> f(0.0, 1.0);
-  // Smooth relief (slopes up to ~0.25): J varies along the edges and most are admissible.
-  FloatLayer& z = map_.floatLayer(layers::kElevation);
-  for (int iy = 0; iy < 200; ++iy)
-    for (int ix = 0; ix < 200; ++ix)
-      z(ix, iy) = float(0.3 * std::sin(0.09 * ix) * std::cos(0.07 * iy));
-  terms_.push_back({"slope", 2.0, 1.5, plugin("slope")});
-  terms_.push_back({"attitude", 3.0, 0.0, plugin("attitude", [] {
-                      ParamValues p;
-                      p.set("unknown_is_lethal", false);
-                      return p;
-                    }())});
-  useFixtureCost(0.7);
+  smoothRelief();
+  useEveryTermKind();
   const auto& e = evaluator();
   int priced = 0, stopped = 0;
   for (int i = 0; i < 400; ++i) {
