@@ -6,6 +6,7 @@
 #include "layer_preview.hpp"
 #include "plan_figure.hpp"
 #include "sample_stats.hpp"
+#include "tick_profile_json.hpp"
 
 namespace tp::rgator {
 
@@ -18,20 +19,6 @@ const std::vector<std::string>& measuredReplayFields() {
 }
 
 namespace {
-
-json stats(const std::vector<double>& v) {
-  const hosts::SampleStats s = hosts::sampleStats(v);
-  return {{"p50", s.p50}, {"p99", s.p99}, {"max", s.max}, {"mean", s.mean}};
-}
-
-json tickTimes(const onboard::OnboardRecord& r) {
-  json modules = json::object();
-  for (const auto& [name, v] : r.tick_ms)
-    if (name != "total") modules[name] = stats(v);
-  json t = r.tick_ms.count("total") ? stats(r.tick_ms.at("total")) : stats({});
-  t["modules"] = modules;
-  return t;
-}
 
 json pose(const Pose2& p) { return json::array({p.x, p.y, p.yaw}); }
 
@@ -64,7 +51,7 @@ json replaySummary(const ReplayResult& r, const ReplayLog& log, const std::strin
           {"reseeds", rec.reseeds},
           {"repairs_per_100m", per_100m},
           {"repair_failures", rec.repair_failures},
-          {"tick_ms", tickTimes(rec)},
+          {"tick_ms", hosts::tickProfileJson(rec.tick_ms)},
           {"plans", rec.plans.size()},
           {"clouds",
            {{"delivered", c.delivered},
@@ -73,7 +60,7 @@ json replaySummary(const ReplayResult& r, const ReplayLog& log, const std::strin
             {"empty", c.empty},
             {"points", c.points},
             {"non_finite_dropped", c.non_finite},
-            {"ingest_ms", stats(c.ingest_ms)}}},
+            {"ingest_ms", hosts::sampleStatsJson(c.ingest_ms)}}},
           {"faults",
            {{"stale_stops", r.stale_stops},
             {"stopped_s", r.stopped_s},

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "sample_stats.hpp"
+#include "tick_profile_json.hpp"
 #include "tp/io/atomic_file.hpp"
 
 namespace tp::sim {
@@ -17,20 +18,6 @@ const std::vector<std::string>& measuredSummaryFields() {
 }
 
 namespace {
-
-json stats(const std::vector<double>& v) {
-  const hosts::SampleStats s = hosts::sampleStats(v);
-  return {{"p50", s.p50}, {"p99", s.p99}, {"max", s.max}, {"mean", s.mean}};
-}
-
-json tickTimes(const RunResult& r) {
-  json modules = json::object();
-  for (const auto& [name, v] : r.tick_ms)
-    if (name != "total") modules[name] = stats(v);
-  json t = r.tick_ms.count("total") ? stats(r.tick_ms.at("total")) : stats({});
-  t["modules"] = modules;
-  return t;
-}
 
 json optionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
@@ -58,7 +45,7 @@ json runSummary(const RunResult& r, const std::string& commit) {
           {"reseeds", r.reseeds},
           {"repairs_per_100m", per_100m},
           {"repair_failures", r.repair_failures},
-          {"tick_ms", tickTimes(r)},
+          {"tick_ms", hosts::tickProfileJson(r.tick_ms)},
           {"oracle_cost", optionalNumber(r.oracle_cost)},
           {"feasible", r.oracle_run ? json(r.feasible) : json(nullptr)},
           {"start", pose(r.start)},
