@@ -64,5 +64,5 @@ tp_add_test_binary(tp_rgator_tests hosts/rgator tp_rgator tp_sim)
 # Installs the project into a temporary prefix and builds examples/ against it.
 add_test(NAME out_of_tree_plugin
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/out_of_tree_test.sh
-          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${TP_SANITIZE})
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${TP_SANITIZE} ${CMAKE_CXX_COMPILER})
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 900)

@@ -53,9 +53,12 @@ ReplayLog readNativeLog(const fs::path& dir) {
     return c;
   };
   const fs::path soil_file = dir / "soil.csv";
-  for (std::size_t i = 0; i < reader->soil().size(); ++i)
+  // One entry per sighting as the vehicle made it (soil() merges sightings with one stamp,
+  // e.g. the look-around's), so that the votes are cast in the order they were.
+  const auto& sightings = reader->soilSightings();
+  for (std::size_t i = 0; i < sightings.size(); ++i)
     log.soil.push_back(
-        {reader->soil()[i].stamp_s, soil_file.string() + " sighting " + std::to_string(i)});
+        {sightings[i].stamp_s, soil_file.string() + " sighting " + std::to_string(i)});
   log.load_soil = [reader, soil_file](std::size_t i, const TerrainMap& belief) {
     return toBelief(reader->soilSightings().at(i).labels, *reader->soilGrid(), reader->soilLegend(),
                     belief, soil_file.string());

@@ -40,12 +40,13 @@ fs::path sharedDataDir() {
 
 std::string sourceDir() { return TP_SOURCE_DIR; }
 
-std::string smallJackalScenario(const std::string& amplitude_m, const std::string& simulation) {
+std::string smallJackalScenario(const std::string& amplitude_m, const std::string& simulation,
+                                const std::string& soils) {
   const std::string src = sourceDir();
   return "seed: 3\nvehicle: {include: " + src + "/configs/vehicles/jackal.yaml}\n" +
          "map: {type: synthetic, cells_x: 300, cells_y: 160, resolution_m: 0.1, amplitude_m: " +
-         amplitude_m +
-         ", obstacle_density: 0.0, soil_labels: [loam], soil_fractions: [1]}\n"
+         amplitude_m + ", obstacle_density: 0.0, " + soils +
+         "}\n"
          "cost_terms:\n"
          "  - {type: soil_bekker, table: " +
          src +

@@ -36,11 +36,16 @@ struct CommandResult {
 };
 CommandResult runCommand(const std::string& command);
 
-// The simulator's small scenario: a 30 m x 16 m synthetic loam world with Perlin relief of
-// `amplitude_m` ("0.3"; "0.0" is flat) and no obstacles, the Jackal, the paper's three cost
-// terms, Dubins on the 0.5 m x 16 lattice, VD-RRT* and VD-D* Lite on iteration budgets (so
-// runs repeat bit for bit), from (3, 8) to (26, 8); `simulation` is the simulation: section.
-std::string smallJackalScenario(const std::string& amplitude_m, const std::string& simulation);
+inline const std::string kAllLoam = "soil_labels: [loam], soil_fractions: [1]";
+
+// The simulator's small scenario: a 30 m x 16 m synthetic world with Perlin relief of
+// `amplitude_m` ("0.3"; "0.0" is flat) and no obstacles, all loam unless `soils` gives other
+// synthetic-map keys (e.g. "soil_labels: [loam, grass], soil_fractions: [0.5, 0.5]"), the
+// Jackal, the paper's three cost terms, Dubins on the 0.5 m x 16 lattice, VD-RRT* and VD-D*
+// Lite on iteration budgets (so runs repeat bit for bit), from (3, 8) to (26, 8); `simulation`
+// is the simulation: section.
+std::string smallJackalScenario(const std::string& amplitude_m, const std::string& simulation,
+                                const std::string& soils = kAllLoam);
 
 // A vehicle file's text: a Jackal-sized differential-drive test car (R_min 0.5 m), for tests
 // that write their own vehicle.yaml.

@@ -46,9 +46,13 @@ void expectSamePlans(const std::vector<onboard::PlanSnapshot>& got,
 // start: the seed runs through it, the mapping finds it and the pipeline repairs — so the
 // replay has repairs to reproduce, not only a seed.
 TEST(ReplayOfASimulatorLog, ReproducesTheLiveRunsRepairsAndPathsBitForBit) {
-  test::Loaded l(
-      test::worldConfig("prior: {obstacle_fraction: 0.0}\nlidar: {max_range_m: 8}\n"
-                        "mapping: {max_range_m: 8, clearing_range_m: 8}\n"));
+  // Three soils seen with confusion over several look-around scans: the order of the soil
+  // votes matters (a replay once merged the look-around's sightings, which share a stamp).
+  test::Loaded l(tp::test::smallJackalScenario(
+                     "0.3", "{oracle: false, initial_scans: 4, soil_confusion: 0.3}",
+                     "soil_labels: [loam, grass, gravel], soil_fractions: [0.4, 0.3, 0.3]") +
+                 "prior: {obstacle_fraction: 0.0}\nlidar: {max_range_m: 8}\n"
+                 "mapping: {max_range_m: 8, clearing_range_m: 8}\n");
   TerrainMap truth = buildMap(l.config.map, l.config.seed);
   FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
   FloatLayer& height = truth.addFloatLayer(layers::kObstacleHeight, 0.0f);
@@ -87,6 +91,9 @@ TEST(ReplayOfASimulatorLog, ReproducesTheLiveRunsRepairsAndPathsBitForBit) {
   for (std::size_t i = 0; i < a.data().size(); ++i)
     ASSERT_EQ(std::bit_cast<std::uint32_t>(a.data()[i]), std::bit_cast<std::uint32_t>(b.data()[i]))
         << "cell " << i;
+  const LabelLayer& sa = r.belief->labelLayer(layers::kSoilLabel);
+  const LabelLayer& sb = live.belief->labelLayer(layers::kSoilLabel);
+  EXPECT_TRUE(sa.data() == sb.data()) << "the soil labels differ";
 }
 
 // The same log with the config's map as the prior (not the one the simulator planned on):
