@@ -6,5 +6,5 @@ add_library(tp_benchmark STATIC
   trial_runner.cpp worker_pool.cpp bench_meta.cpp bench_summary.cpp summary_markdown.cpp
   ompl_log.cpp bench_plots.cpp results_io.cpp shard_merge.cpp progress_report.cpp bench_run.cpp)
 target_include_directories(tp_benchmark PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tp_benchmark PUBLIC tp_core tp_sim tp_host_common
+target_link_libraries(tp_benchmark PUBLIC tp_core tp_sim tp_host_common tp_viewer
                       nlohmann_json::nlohmann_json)

@@ -4,7 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "run_figures.hpp"
 #include "run_summary.hpp"
+#include "run_view_data.hpp"
 #include "simulation.hpp"
 #include "tp/io/atomic_file.hpp"
 
@@ -23,7 +25,7 @@ TrialSpec trialFor(const BenchConfig& b, const TrialKey& key, const PluginRegist
 }
 
 TrialRow runTrial(const BenchConfig& b, const TrialSpec& t, const PluginRegistry& registry,
-                  const std::string& commit, const std::filesystem::path& run_dir) {
+                  const std::string& commit, const std::filesystem::path& run_dir, RunFiles files) {
   const RowSpec& row = b.rows.at(t.row);
   PipelineConfig config = trialConfig(row.config, b.maps, t.map);
   config.start = t.poses.start;
@@ -35,6 +37,10 @@ TrialRow runTrial(const BenchConfig& b, const TrialSpec& t, const PluginRegistry
   if (!run_dir.empty()) {
     writeFileAtomically(run_dir / "summary.json", sim::runSummary(r, commit).dump(2) + "\n");
     sim::writeTrajectoryCsv(r, run_dir / "trajectory.csv");
+    if (files == RunFiles::with_views) {
+      sim::writeRunFigures(sim, r, run_dir);
+      viewer::writeRunViewData(sim, r, config.vehicle, run_dir);
+    }
   }
   return rowFromRun(t, row.name, r);
 }

@@ -15,11 +15,17 @@ namespace tp::bench {
 TrialSpec trialFor(const BenchConfig& bench, const TrialKey& key, const PluginRegistry& registry,
                    const std::optional<PosePair>& poses = std::nullopt);
 
+// What a trial writes into its run directory besides summary.json and trajectory.csv.
+enum class RunFiles {
+  summary,     // summary.json, trajectory.csv
+  with_views,  // and the figures and the viewer's data, as `tplan run --out` writes them
+};
+
 // One trial closed loop through the simulator, in this process. With `run_dir` (which must
-// exist) it also writes the run's summary.json and trajectory.csv there, as `tplan run --out`
-// does.
+// exist) it also writes the run's files there.
 TrialRow runTrial(const BenchConfig& bench, const TrialSpec& trial, const PluginRegistry& registry,
-                  const std::string& commit, const std::filesystem::path& run_dir = {});
+                  const std::string& commit, const std::filesystem::path& run_dir = {},
+                  RunFiles files = RunFiles::summary);
 
 // "x,y,yaw,x,y,yaw" with every double exact, and back (InputError when malformed).
 std::string posesText(const PosePair& p);

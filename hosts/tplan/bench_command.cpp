@@ -46,7 +46,8 @@ int runOneTrial(const bench::BenchConfig& b, const PluginRegistry& registry, con
   bench::TrialRow row;
   if (!o.out.empty()) {
     hosts::OutputDirectory out(o.out);
-    row = bench::runTrial(b, t, registry, build::kGitCommit, out.staging());
+    row = bench::runTrial(b, t, registry, build::kGitCommit, out.staging(),
+                          bench::RunFiles::with_views);
     std::ofstream(out.path("row.json")) << bench::toJson(row).dump(2) << "\n";
     out.commit();
   } else {
@@ -81,7 +82,8 @@ Action addBenchCommand(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Worker processes at once")->check(CLI::Range(1, 1024));
   cmd->add_option("--trial", o->trial,
                   "Rerun one trial, MAP:PAIR:PLANNER as trials.csv names it, in this process; "
-                  "prints its row (with --out: row.json, summary.json, trajectory.csv there)");
+                  "prints its row (with --out: row.json, summary.json, trajectory.csv, the figures "
+                  "and the viewer's data there: `tplan view DIR`)");
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   // The parent's interface to its workers, not for users.
   cmd->add_option("--worker-out", o->worker_out)->group("");

@@ -12,6 +12,7 @@
 #include "synthetic_rows.hpp"
 #include "test_support.hpp"
 #include "trial_row.hpp"
+#include "view_directory.hpp"
 
 namespace tp::bench {
 namespace {
@@ -131,6 +132,12 @@ TEST(BenchCli, ShardsMergeToTheUnshardedRunAndATrialReproducesItsRow) {
   EXPECT_EQ(readText(dir / "one" / "trajectory.csv"),
             readText(full / "runs" / "0-1-rrt_star_geom" / "trajectory.csv"));
   EXPECT_EQ(json::parse(r.out)["trial"], 3);
+  // A rerun keeps what `tplan run --out` keeps, so that `tplan view` shows why it went as it did.
+  EXPECT_TRUE(fs::exists(dir / "one" / "plans.png"));
+  const viewer::ViewListing listing = viewer::listViewDirectory(dir / "one");
+  EXPECT_EQ(listing.kind, viewer::ViewKind::run);
+  EXPECT_THAT(listing.files, testing::Contains("view/manifest.json"));
+  EXPECT_THAT(listing.files, testing::Contains("view/paths.json"));
 }
 
 TEST(BenchCliAlone, ATrialPastItsWallClockLimitIsATimeoutAndTheRunGoesOn) {
