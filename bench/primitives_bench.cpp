@@ -1,17 +1,20 @@
 // Steering, sampling and lattice generation, side by side with OMPL 1.5.2 where OMPL has the
 // same function. Run: build/bin/tp_bench --benchmark_filter='Dubins|ReedsShepp|Sample|Lattice'
 // (docs/performance.md). Pairs: 4096 random ones in a 100 m square, R = 1.5 m, half of them
-// within 6 m of each other; the same pairs for ours and OMPL's.
+// within 6 m of each other; the same pairs for ours and OMPL's. The steering kernels alone:
+// --benchmark_filter='^BM_Two'.
 #include <benchmark/benchmark.h>
 
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "tp/motion/dubins_solver.hpp"
 #include "tp/motion/lattice_generator.hpp"
+#include "tp/motion/paired_trig.hpp"
 #include "tp/motion/primitive_sampler.hpp"
 #include "tp/motion/reeds_shepp_solver.hpp"
 
@@ -46,10 +49,11 @@ const Pairs& pairs() {
 struct OmplPairs {
   std::shared_ptr<ob::SE2StateSpace> space;
   std::vector<ob::State*> from, to;
-  explicit OmplPairs(std::shared_ptr<ob::SE2StateSpace> s) : space(std::move(s)) {
+  explicit OmplPairs(std::shared_ptr<ob::SE2StateSpace> s, const Pairs& source = pairs())
+      : space(std::move(s)) {
     for (std::size_t i = 0; i < kPairs; ++i) {
-      from.push_back(make(pairs().from[i]));
-      to.push_back(make(pairs().to[i]));
+      from.push_back(make(source.from[i]));
+      to.push_back(make(source.to[i]));
     }
   }
   ~OmplPairs() {
@@ -97,6 +101,111 @@ void BM_DubinsShortestPath_OMPL(benchmark::State& state) {
 }
 BENCHMARK(BM_DubinsShortestPath_OMPL);
 
+// The same pairs in a shuffled order, so that near and far pairs no longer alternate (branch
+// predictors learn the alternation; a planner's queries follow no such pattern).
+const Pairs& shuffledPairs() {
+  static const Pairs p = [] {
+    Pairs out = pairs();
+    std::mt19937_64 rng(7);
+    for (std::size_t i = kPairs - 1; i > 0; --i) {  // Fisher-Yates on the raw draws
+      const std::size_t j = rng() % (i + 1);
+      std::swap(out.from[i], out.from[j]);
+      std::swap(out.to[i], out.to[j]);
+    }
+    return out;
+  }();
+  return p;
+}
+
+void BM_DubinsShortestPathShuffled_TerrainPlanner(benchmark::State& state) {
+  const tp::DubinsSolver solver(kRadius);
+  const Pairs& p = shuffledPairs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.shortestPath(p.from[i], p.to[i]));
+    i = (i + 1) & (kPairs - 1);
+  }
+}
+BENCHMARK(BM_DubinsShortestPathShuffled_TerrainPlanner);
+
+void BM_DubinsShortestPathShuffled_OMPL(benchmark::State& state) {
+  auto space = std::make_shared<ob::DubinsStateSpace>(kRadius);
+  const OmplPairs p(space, shuffledPairs());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(space->dubins(p.from[i], p.to[i]));
+    i = (i + 1) & (kPairs - 1);
+  }
+}
+BENCHMARK(BM_DubinsShortestPathShuffled_OMPL);
+
+// The kernels behind a query (tp/motion/paired_trig.hpp): sin and cos of two angles and atan2
+// of two vectors, against the C library doing the same.
+struct Angles {
+  std::vector<double> a, b;
+};
+
+const Angles& angles() {
+  static const Angles out = [] {
+    Angles r;
+    std::mt19937_64 rng(5);
+    auto draw = [&] { return (double(rng() >> 11) * 0x1p-53 * 2.0 - 1.0) * M_PI; };
+    for (std::size_t i = 0; i < kPairs; ++i) {
+      r.a.push_back(draw());
+      r.b.push_back(draw());
+    }
+    return r;
+  }();
+  return out;
+}
+
+void BM_TwoSinCos_Paired(benchmark::State& state) {
+  const Angles& x = angles();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tp::motion::pairedSinCos(tp::motion::Pair{x.a[i], x.b[i]}));
+    i = (i + 1) & (kPairs - 1);
+  }
+}
+BENCHMARK(BM_TwoSinCos_Paired);
+
+void BM_TwoSinCos_Libm(benchmark::State& state) {
+  const Angles& x = angles();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(std::sin(x.a[i]));
+    benchmark::DoNotOptimize(std::cos(x.a[i]));
+    benchmark::DoNotOptimize(std::sin(x.b[i]));
+    benchmark::DoNotOptimize(std::cos(x.b[i]));
+    i = (i + 1) & (kPairs - 1);
+  }
+}
+BENCHMARK(BM_TwoSinCos_Libm);
+
+void BM_TwoAtan2_Paired(benchmark::State& state) {
+  const Angles& x = angles();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t j = (i + 1) & (kPairs - 1);
+    benchmark::DoNotOptimize(tp::motion::pairedAtan2(tp::motion::Pair{x.a[i], x.a[j]},
+                                                     tp::motion::Pair{x.b[i], x.b[j]}));
+    i = j;
+  }
+}
+BENCHMARK(BM_TwoAtan2_Paired);
+
+void BM_TwoAtan2_Libm(benchmark::State& state) {
+  const Angles& x = angles();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t j = (i + 1) & (kPairs - 1);
+    benchmark::DoNotOptimize(std::atan2(x.a[i], x.b[i]));
+    benchmark::DoNotOptimize(std::atan2(x.a[j], x.b[j]));
+    i = j;
+  }
+}
+BENCHMARK(BM_TwoAtan2_Libm);
+
 void BM_ReedsSheppShortestPath_TerrainPlanner(benchmark::State& state) {
   const tp::ReedsSheppSolver solver(kRadius);
   const Pairs& p = pairs();
@@ -107,6 +216,17 @@ void BM_ReedsSheppShortestPath_TerrainPlanner(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ReedsSheppShortestPath_TerrainPlanner);
+
+void BM_ReedsSheppShortestPathShuffled_TerrainPlanner(benchmark::State& state) {
+  const tp::ReedsSheppSolver solver(kRadius);
+  const Pairs& p = shuffledPairs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.shortestPath(p.from[i], p.to[i]));
+    i = (i + 1) & (kPairs - 1);
+  }
+}
+BENCHMARK(BM_ReedsSheppShortestPathShuffled_TerrainPlanner);
 
 void BM_ReedsSheppShortestPath_OMPL(benchmark::State& state) {
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(kRadius);

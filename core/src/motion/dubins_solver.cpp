@@ -3,34 +3,30 @@
 #include "tp/motion/same_state.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
 #include "tp/diagnostics.hpp"
 #include "tp/motion/angle.hpp"
+#include "tp/motion/paired_trig.hpp"
 
 namespace tp {
 
 namespace {
 
-using motion::kPi;
 using motion::kSameState;
 using motion::kTwoPi;
 using motion::mod2Pi;
+using motion::Pair;
+using motion::PairMask;
 using motion::sameState;
 
 // Two circles closer than this (in radii) count as touching: an inner tangent of length 0.
 constexpr double kTangentSlack = 1e-10;
-
-struct Vec {
-  double x, y;
-};
-double cross(Vec a, Vec b) { return a.x * b.y - a.y * b.x; }
-double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
-
-// The counter-clockwise turn in [0, 2 pi) that takes direction a onto direction b.
-double ccwAngle(Vec a, Vec b) { return mod2Pi(std::atan2(cross(a, b), dot(a, b))); }
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The problem in Dubins' normal form, unit radius: start at the origin with heading alpha, goal
 // at (d, 0) with heading beta. Only the unit heading vectors are kept; turn_left is the
@@ -39,9 +35,6 @@ struct NormalForm {
   double d;
   double ca, sa, cb, sb;
   double turn_left, turn_right;
-
-  Vec ea() const { return {ca, sa}; }
-  Vec eb() const { return {cb, sb}; }
 };
 
 NormalForm normalForm(const Pose2& from, const Pose2& to, double radius) {
@@ -49,204 +42,109 @@ NormalForm normalForm(const Pose2& from, const Pose2& to, double radius) {
   const double dist = std::sqrt(dx * dx + dy * dy);
   // Coincident positions have no direction; 0 (the +x axis) is as good as any.
   const double ux = dist > 0 ? dx / dist : 1.0, uy = dist > 0 ? dy / dist : 0.0;
-  const double s1 = std::sin(from.yaw), c1 = std::cos(from.yaw);
-  const double s2 = std::sin(to.yaw), c2 = std::cos(to.yaw);
+  const motion::SinCosPair h = motion::pairedSinCos(Pair{from.yaw, to.yaw});
+  const double s1 = h.sin[0], c1 = h.cos[0], s2 = h.sin[1], c2 = h.cos[1];
   return {dist / radius,     c1 * ux + s1 * uy,         s1 * ux - c1 * uy,        c2 * ux + s2 * uy,
           s2 * ux - c2 * uy, mod2Pi(to.yaw - from.yaw), mod2Pi(from.yaw - to.yaw)};
 }
 
-// Total arc angle of a path that turns left at both ends and drives its straight (length p)
-// in direction w: the two arcs add up to `turn` (the left turn from ea to eb) when w lies on
-// that sweep and to turn + 2 pi otherwise. Two cross products decide it; only where w is
-// within rounding of ea or eb, so that the test could flip, it falls back to atan2.
-double leftLeftTurn(Vec ea, Vec eb, double turn, Vec w, double p) {
-  if (p < 1e-12) return turn;  // both circles coincide: one arc
-  const double c1 = cross(ea, w), c2 = cross(w, eb), tol = 1e-9 * p;
-  if (std::abs(c1) > tol && std::abs(c2) > tol) {
-    const bool inside = turn <= kPi ? (c1 > 0) & (c2 > 0) : (c1 > 0) | (c2 > 0);
-    return inside ? turn : turn + kTwoPi;
-  }
-  const double t = ccwAngle(ea, w);
-  return t + mod2Pi(turn - t);
+Pair both(double v) { return Pair{v, v}; }
+Pair where(PairMask m, Pair a) { return Pair((PairMask)a & m); }  // a, or 0 outside m
+Pair select(PairMask m, Pair a, Pair b) {
+  return Pair((PairMask)where(m, a) | (PairMask)where(~m, b));
 }
 
-Vec mirror(Vec v) { return {v.x, -v.y}; }
-
-// Centre-to-centre vectors of the start and goal circles (unit radius) for each pair of turn
-// directions; a straight's direction follows from them.
-Vec centresLL(const NormalForm& n) { return {n.d + n.sa - n.sb, n.cb - n.ca}; }
-Vec centresRR(const NormalForm& n) { return {n.d - n.sa + n.sb, n.ca - n.cb}; }
-Vec centresLR(const NormalForm& n) { return {n.d + n.sa + n.sb, -n.ca - n.cb}; }
-Vec centresRL(const NormalForm& n) { return {n.d - n.sa - n.sb, n.ca + n.cb}; }
-
-double lengthLSL(const NormalForm& n) {
-  const Vec w = centresLL(n);
-  const double p = std::sqrt(dot(w, w));
-  return p + leftLeftTurn(n.ea(), n.eb(), n.turn_left, w, p);
+// motion::mod2Pi (snap 1e-12) for arguments in (-2 pi, 4 pi), which is all that the formulas
+// below produce from atan2 values in [-pi, pi] and turns in [0, 2 pi): one shift, no branch.
+Pair wrap(Pair a) {
+  const Pair one{1.0, 1.0};
+  const Pair r = a + kTwoPi * (where(a < 0.0, one) - where(a >= kTwoPi, one));
+  return where(r < kTwoPi - 1e-12, r);
 }
 
-double lengthRSR(const NormalForm& n) {
-  const Vec w = centresRR(n);  // a right-right path is a left-left one in the mirrored frame
-  const double p = std::sqrt(dot(w, w));
-  return p + leftLeftTurn(mirror(n.ea()), mirror(n.eb()), n.turn_right, mirror(w), p);
-}
-
-// Length of the inner tangent between two circles whose centres are `c` apart, or -1 when
-// they overlap (no such path).
-double innerTangent(Vec c) {
-  const double p2 = dot(c, c) - 4.0;
-  if (p2 < -kTangentSlack) return -1.0;
-  return std::sqrt(std::max(p2, 0.0));
-}
-
-// Direction of the straight of LSR (sign +1) or RSL (-1): the centre vector turned by
-// atan2(2, p) towards the goal circle, done as a complex product instead of two atan2.
-Vec innerDirection(Vec c, double p, double sign) {
-  return {c.x * p - sign * 2.0 * c.y, sign * 2.0 * c.x + c.y * p};
-}
-
-DubinsPath pathLSR(const NormalForm& n, double p) {
-  const Vec w = innerDirection(centresLR(n), p, +1.0);
-  const double t = ccwAngle(n.ea(), w);
-  return {DubinsWord::LSR, {t, p, mod2Pi(t - n.turn_left)}};
-}
-
-DubinsPath pathRSL(const NormalForm& n, double p) {
-  const Vec w = innerDirection(centresRL(n), p, -1.0);
-  const double t = ccwAngle(w, n.ea());
-  return {DubinsWord::RSL, {t, p, mod2Pi(t + n.turn_left)}};
-}
-
-// cos of the angle at the middle circle of a CCC path whose outer centres are `c` apart, or
-// NaN when they are more than 4 radii apart.
-double middleCosine(Vec c) {
-  const double k = 1.0 - dot(c, c) / 8.0;
-  return k >= -1.0 && k <= 1.0 ? k : NAN;
-}
-
-// The middle arc of an optimal CCC path exceeds pi (Dubins 1957), hence 2 pi - acos.
-double middleArc(double cosine) { return kTwoPi - std::acos(cosine); }
-
-DubinsPath pathLRL(const NormalForm& n, double p) {
-  const double t = mod2Pi(ccwAngle(n.ea(), centresLL(n)) + 0.5 * p);
-  return {DubinsWord::LRL, {t, p, mod2Pi(n.turn_left - t + p)}};
-}
-
-DubinsPath pathRLR(const NormalForm& n, double p) {
-  const double t = mod2Pi(ccwAngle(centresRR(n), n.ea()) + 0.5 * p);
-  return {DubinsWord::RLR, {t, p, mod2Pi(p - t - n.turn_left)}};
-}
-
-// Segment angles of a same-side word from its known total: t from atan2, q the rest.
-DubinsPath sameSidePath(DubinsWord word, Vec ea, Vec w, double total) {
-  const double p = std::sqrt(dot(w, w));
-  const double turn = total - p;
-  if (p < 1e-12) return {word, {0.0, 0.0, turn}};
-  const double t = std::min(ccwAngle(ea, w), turn);
-  return {word, {t, p, std::max(turn - t, 0.0)}};
-}
-
-// atan2 within 1.5e-3 rad, for bounds only: atan(m) ~ pi/4 m - m (m - 1)(0.2447 + 0.0663 m)
-// on [0, 1] (Rajan et al. 2006) plus octant symmetry. Short dependency chains and no branches
-// (the signs are random, and a mispredicted branch costs more than the arithmetic), so it
-// takes a fraction of std::atan2's latency.
-double roughAtan2(double y, double x) {
-  const double ax = std::abs(x), ay = std::abs(y);
-  const double hi = std::max(ax, ay), lo = std::min(ax, ay);
-  const double m = hi > 0 ? lo / hi : 0.0;
-  double r = 0.25 * kPi * m - m * (m - 1.0) * (0.2447 + 0.0663 * m);
-  r += double(ay > ax) * (0.5 * kPi - 2.0 * r);
-  r += double(x < 0) * (kPi - 2.0 * r);
-  return std::copysign(r, y);
-}
-
-// A lower bound on an arc angle known to within kRough, safe across the 0 / 2 pi seam.
-constexpr double kRough = 3e-3;
-double arcLowerBound(double rough) {
-  return rough < kRough || rough > kTwoPi - kRough ? 0.0 : rough - kRough;
-}
-
-// Lower bounds of LSR and RSL from rough arc angles; the exact words need two atan2 less.
-double lowerBoundLSR(const NormalForm& n, double p) {
-  const Vec w = innerDirection(centresLR(n), p, +1.0);
-  const double t = mod2Pi(roughAtan2(cross(n.ea(), w), dot(n.ea(), w)), 0.0);
-  return p + arcLowerBound(t) + arcLowerBound(mod2Pi(t - n.turn_left, 0.0));
-}
-
-double lowerBoundRSL(const NormalForm& n, double p) {
-  const Vec w = innerDirection(centresRL(n), p, -1.0);
-  const double t = mod2Pi(roughAtan2(cross(w, n.ea()), dot(w, n.ea())), 0.0);
-  return p + arcLowerBound(t) + arcLowerBound(mod2Pi(t + n.turn_left, 0.0));
-}
-
-// Which word is shortest. LSL and RSR cost a square root each (their arcs add up to a known
-// turn). The other words get lower bounds first: the heading change bounds the arcs of LSR and
-// RSL, a rough atan2 tightens that, and a CCC word's middle arc alone exceeds pi. Then the
-// candidates whose bound can still win are solved exactly, most promising first, so that
-// usually only the winner pays for atan2. A later word must be strictly shorter, and the order
-// depends only on the input, so the answer is deterministic.
-struct Choice {
-  double length;
-  DubinsPath path;  // exact for every word but LSL and RSR, which build() completes
+// The three segments of two words at once (one per lane) and their lengths; a word that does
+// not exist has length infinity.
+struct WordPair {
+  Pair t, p, q, length;
 };
 
-struct Candidate {
+WordPair finish(Pair t, Pair p, Pair q, PairMask exists) {
+  return {t, p, q, select(exists, (t + p) + q, Pair{kInf, kInf})};
+}
+
+// All six words, solved exactly rather than pruned by bounds: the pairs of queries a planner
+// asks come in random order, so a pruning decision mispredicts about as often as it saves
+// work, while the six words need just three two-lane atan2 and three two-lane square roots.
+// The one branch skips the CCC kernel when neither pair of outer circles is within 4 radii
+// (far goals): measured, it saves more than its mispredictions cost even in random order.
+// Lanes: the two words with a left (lane 0) and a right (lane 1) first arc.
+enum WordFamily { kSame, kInner, kCcc };  // LSL | RSR, LSR | RSL, LRL | RLR
+struct Words {
+  WordPair family[3];
+};
+
+Words solveWords(const NormalForm& n) {
+  const Pair turns{n.turn_left, n.turn_right};
+  const Pair side{1.0, -1.0};  // lane 1 is lane 0's formula in the mirrored frame
+  const Pair sa = n.sa * side, sb = n.sb * side;
+  // Centre-to-centre vectors (unit radius), mirrored in lane 1: LL | RR and LR | RL.
+  const Pair same_x = n.d + sa - sb, same_y = both(n.cb - n.ca);
+  const Pair inner_x = n.d + sa + sb, inner_y = both(-n.ca - n.cb);
+  const Pair same_sq = same_x * same_x + same_y * same_y;
+  const Pair inner_sq = inner_x * inner_x + inner_y * inner_y;
+
+  // CSC: a left-left path drives its straight along the centre vector, a left-right one along
+  // the centre vector turned by atan2(2, p) (a complex product instead of two atan2). t is the
+  // left turn from alpha to the straight's direction (the mirrored frame's is the right turn).
+  const Pair p_same = motion::pairedSqrt(same_sq);
+  const Pair p_inner = motion::pairedSqrt(select(inner_sq > 4.0, inner_sq - 4.0, Pair{}));
+  const Pair w_x = inner_x * p_inner - 2.0 * inner_y, w_y = 2.0 * inner_x + inner_y * p_inner;
+  const Pair heading =
+      motion::pairedAtan2(n.ca * same_y - sa * same_x, n.ca * same_x + sa * same_y);
+  const Pair t_same = wrap(heading);
+  const Pair t_inner = wrap(motion::pairedAtan2(n.ca * w_y - sa * w_x, n.ca * w_x + sa * w_y));
+  // Circles that coincide (p ~ 0) have no tangent direction: the path is one arc.
+  const PairMask one_arc = p_same < 1e-12;
+  const Pair t_ss = where(~one_arc, t_same), p_ss = where(~one_arc, p_same);
+
+  // LSL and RSR always exist; the inner tangents need centres at least 2 radii apart.
+  Words out{{finish(t_ss, p_ss, select(one_arc, turns, wrap(turns - t_ss)), PairMask{-1, -1}),
+             finish(t_inner, p_inner, wrap(t_inner - turns), inner_sq >= 4.0 - kTangentSlack),
+             {Pair{}, Pair{}, Pair{}, Pair{kInf, kInf}}}};
+  if (!(same_sq[0] <= 16.0 || same_sq[1] <= 16.0)) return out;  // no CCC word exists
+
+  // CCC: the outer circles are D = |c| <= 4 apart and the middle circle touches both, so the
+  // middle arc is 2 pi - acos(1 - D^2 / 8) (it exceeds pi on an optimal path, Dubins 1957);
+  // acos as atan2(sin, cos) with 64 sin^2 = D^2 (16 - D^2). The first arc turns to the centre
+  // vector and on by half the middle arc.
+  const PairMask ccc_exists = same_sq <= 16.0;
+  const Pair d2 = select(ccc_exists, same_sq, Pair{16.0, 16.0});
+  const Pair p_ccc = kTwoPi - motion::pairedAtan2(motion::pairedSqrt(d2 * (16.0 - d2)), 8.0 - d2);
+  const Pair t_ccc = wrap(t_same + 0.5 * p_ccc);
+  out.family[kCcc] = finish(t_ccc, p_ccc, wrap((turns - t_ccc) + p_ccc), ccc_exists);
+  return out;
+}
+
+// The shortest word in OMPL's order (LSL, RSR, RSL, LSR, RLR, LRL); a later word must be
+// strictly shorter, so ties resolve the same way every time. Branch-free (the winner is random
+// from query to query): the minimum, then the first word that attains it.
+struct Slot {
+  WordFamily family;
+  int lane;
   DubinsWord word;
-  double bound;
-  double middle;  // the straight (LSR, RSL) or the middle arc (CCC), in radii
 };
+constexpr Slot kOrder[6] = {{kSame, 0, DubinsWord::LSL},  {kSame, 1, DubinsWord::RSR},
+                            {kInner, 1, DubinsWord::RSL}, {kInner, 0, DubinsWord::LSR},
+                            {kCcc, 1, DubinsWord::RLR},   {kCcc, 0, DubinsWord::LRL}};
 
-DubinsPath solveExactly(const NormalForm& n, const Candidate& c) {
-  switch (c.word) {
-    case DubinsWord::RSL:
-      return pathRSL(n, c.middle);
-    case DubinsWord::LSR:
-      return pathLSR(n, c.middle);
-    case DubinsWord::RLR:
-      return pathRLR(n, c.middle);
-    default:
-      return pathLRL(n, c.middle);
-  }
-}
-
-Choice choose(const NormalForm& n) {
-  Choice best{lengthLSL(n), {DubinsWord::LSL, {}}};
-  if (const double l = lengthRSR(n); l < best.length) best = {l, {DubinsWord::RSR, {}}};
-  Candidate candidates[4];
-  int count = 0;
-  const double min_turn = std::min(n.turn_left, n.turn_right);
-  if (const double p = innerTangent(centresRL(n)); p >= 0 && p + min_turn < best.length)
-    candidates[count++] = {DubinsWord::RSL, lowerBoundRSL(n, p), p};
-  if (const double p = innerTangent(centresLR(n)); p >= 0 && p + min_turn < best.length)
-    candidates[count++] = {DubinsWord::LSR, lowerBoundLSR(n, p), p};
-  if (kPi < best.length) {
-    // The outer arcs of a CCC word differ from its middle arc p by the heading change
-    // (t - p + q = -turn_left for RLR and +turn_left for LRL, mod 2 pi).
-    auto ccc = [&](DubinsWord word, double k, double signed_turn) {
-      if (std::isnan(k)) return;
-      const double p = middleArc(k);
-      const double excess = mod2Pi(signed_turn + p, 0.0);
-      candidates[count++] = {word, p + std::min(excess, kTwoPi - excess), p};
-    };
-    ccc(DubinsWord::RLR, middleCosine(centresRR(n)), -n.turn_left);
-    ccc(DubinsWord::LRL, middleCosine(centresLL(n)), n.turn_left);
-  }
-  for (int i = 1; i < count; ++i)  // insertion sort: at most four
-    for (int j = i; j > 0 && candidates[j].bound < candidates[j - 1].bound; --j)
-      std::swap(candidates[j], candidates[j - 1]);
-  for (int i = 0; i < count && candidates[i].bound < best.length; ++i) {
-    const DubinsPath path = solveExactly(n, candidates[i]);
-    if (const double l = path.length(); l < best.length) best = {l, path};
-  }
-  return best;
-}
-
-DubinsPath build(const NormalForm& n, const Choice& c) {
-  if (c.path.word == DubinsWord::LSL)
-    return sameSidePath(DubinsWord::LSL, n.ea(), centresLL(n), c.length);
-  if (c.path.word == DubinsWord::RSR)  // mirrored, like its length
-    return sameSidePath(DubinsWord::RSR, mirror(n.ea()), mirror(centresRR(n)), c.length);
-  return c.path;
+const Slot& pick(const Words& w) {
+  double length[6];
+  for (int i = 0; i < 6; ++i) length[i] = w.family[kOrder[i].family].length[kOrder[i].lane];
+  double shortest = length[0];
+  for (int i = 1; i < 6; ++i) shortest = std::min(shortest, length[i]);
+  unsigned attained = 0;
+  for (int i = 0; i < 6; ++i) attained |= unsigned(length[i] == shortest) << i;
+  return kOrder[std::countr_zero(attained | unsigned(attained == 0))];  // NaN input: LSL
 }
 
 }  // namespace
@@ -293,14 +191,19 @@ DubinsPath DubinsSolver::shortestPath(const Pose2& from, const Pose2& to) const 
   if (sameState(from, to)) return {DubinsWord::LSL, {0.0, 0.0, 0.0}};
   const NormalForm n = normalForm(from, to, radius_);
   if (const auto s = straightAhead(n, radius_)) return {DubinsWord::LSL, {0.0, *s, 0.0}};
-  return build(n, choose(n));
+  const Words words = solveWords(n);
+  const Slot& best = pick(words);
+  const WordPair& w = words.family[best.family];
+  return {best.word, {w.t[best.lane], w.p[best.lane], w.q[best.lane]}};
 }
 
 double DubinsSolver::distance(const Pose2& from, const Pose2& to) const {
   if (sameState(from, to)) return 0.0;
   const NormalForm n = normalForm(from, to, radius_);
   if (const auto s = straightAhead(n, radius_)) return radius_ * *s;
-  return radius_ * choose(n).length;
+  const Words words = solveWords(n);
+  const Slot& best = pick(words);
+  return radius_ * words.family[best.family].length[best.lane];
 }
 
 Primitive DubinsSolver::primitive(const Pose2& from, const Pose2& to) const {

@@ -8,6 +8,7 @@
 
 #include "tp/diagnostics.hpp"
 #include "tp/motion/angle.hpp"
+#include "tp/motion/paired_trig.hpp"
 
 namespace tp {
 
@@ -65,7 +66,7 @@ bool LpSpLp(const Frame& f, double bound, Word& w) {  // 8.1
   const double u = std::sqrt(xi * xi + eta * eta);
   if (u + std::abs(f.phi) >= bound) return false;                // t + v = phi (mod 2 pi)
   if (eta < 0 && !(xi > 0 && -eta <= kZero * xi)) return false;  // atan2 would be < -kZero
-  const double t = std::atan2(eta, xi);
+  const double t = motion::branchFreeAtan2(eta, xi);
   if (t < -kZero) return false;
   const double v = wrapPi(f.phi - t);
   if (v < -kZero) return false;
@@ -80,7 +81,7 @@ bool LpSpRp(const Frame& f, double bound, Word& w) {  // 8.2
   const double u = std::sqrt(u1sq - 4.0);
   if (u + std::abs(f.phi) >= bound) return false;  // t - v = phi
   // atan2(eta, xi) + atan2(2, u) as one complex product
-  const double t = std::atan2(2.0 * xi + eta * u, xi * u - 2.0 * eta);
+  const double t = motion::branchFreeAtan2(2.0 * xi + eta * u, xi * u - 2.0 * eta);
   const double v = wrapPi(t - f.phi);
   if (t < -kZero || v < -kZero) return false;
   w = word3("LSR", t, u, v);
@@ -89,23 +90,31 @@ bool LpSpRp(const Frame& f, double bound, Word& w) {  // 8.2
 
 bool LpRmL(const Frame& f, double bound, Word& w) {  // 8.3 and 8.4
   const double xi = f.x - f.s, eta = f.y - 1.0 + f.c;
-  const double u1 = std::sqrt(xi * xi + eta * eta);
-  if (u1 > 4.0) return false;
-  const double u = -2.0 * std::asin(0.25 * u1);
+  const double u1sq = xi * xi + eta * eta;
+  if (u1sq > 16.0) return false;
+  // asin(u1 / 4) = atan2(u1, sqrt(16 - u1^2)), in one kernel call with atan2(eta, xi)
+  const motion::Pair roots = motion::pairedSqrt(motion::Pair{u1sq, 16.0 - u1sq});
+  const motion::Pair angles =
+      motion::pairedAtan2(motion::Pair{roots[0], eta}, motion::Pair{roots[1], xi});
+  const double u = -2.0 * angles[0];
   if (-u + turnBound(f.phi + u) >= bound) return false;  // t + v = phi + u
-  const double t = wrapPi(std::atan2(eta, xi) + 0.5 * u + kPi);
+  const double t = wrapPi(angles[1] + 0.5 * u + kPi);
   const double v = wrapPi(f.phi - t + u);
   if (t < -kZero || u > kZero) return false;
   w = word3("LRL", t, u, v);
   return w.length < bound;
 }
 
+// sqrt(1 - c^2) for c in [0, 1], factored so that it stays accurate near c = 1; with c it gives
+// acos(c) as an atan2, which the branch-free kernel computes faster than std::acos.
+double sineOf(double c) { return std::sqrt((1.0 - c) * (1.0 + c)); }
+
 // Reeds & Shepp's tau and omega (the first and last arcs of the CCCC words) from u and the
 // middle turn delta = u - v, given their sines and cosines.
 void tauOmega(double u, double v, double su, double cu, double sdelta, double cdelta, double cv,
               double xi, double eta, double phi, double& tau, double& omega) {
   const double a = su - sdelta, b = cu - cdelta - 1.0;
-  const double t1 = std::atan2(eta * a - xi * b, xi * a + eta * b);
+  const double t1 = motion::branchFreeAtan2(eta * a - xi * b, xi * a + eta * b);
   const double t2 = 2.0 * (cdelta - cv - cu) + 3.0;
   tau = t2 < 0 ? wrapPi(t1 + kPi) : wrapPi(t1);
   omega = wrapPi(tau - u + v - phi);
@@ -115,10 +124,10 @@ bool LpRupLumRm(const Frame& f, double bound, Word& w) {  // 8.7
   const double xi = f.x + f.s, eta = f.y - 1.0 - f.c;
   const double rho = 0.25 * (2.0 + std::sqrt(xi * xi + eta * eta));
   if (rho > 1.0) return false;
-  const double u = std::acos(rho);
+  const double cu = rho, su = sineOf(rho);
+  const double u = motion::branchFreeAtan2(su, cu);                 // acos(rho)
   if (2.0 * u + turnBound(f.phi + 2.0 * u) >= bound) return false;  // t - v = phi + 2u
-  const double cu = rho, su = std::sqrt(std::max(0.0, 1.0 - rho * rho));
-  double t, v;  // delta = 2u
+  double t, v;                                                      // delta = 2u
   tauOmega(u, -u, su, cu, 2.0 * su * cu, cu * cu - su * su, cu, xi, eta, f.phi, t, v);
   if (t < -kZero || v > kZero) return false;
   w = word4("LRLR", t, u, -u, v);
@@ -129,10 +138,10 @@ bool LpRumLumRp(const Frame& f, double bound, Word& w) {  // 8.8
   const double xi = f.x + f.s, eta = f.y - 1.0 - f.c;
   const double rho = (20.0 - xi * xi - eta * eta) / 16.0;
   if (rho < 0.0 || rho > 1.0) return false;
-  const double u = -std::acos(rho);                       // in [-pi/2, 0] since rho >= 0
+  const double cu = rho, su = -sineOf(rho);
+  const double u = motion::branchFreeAtan2(su, cu);       // -acos(rho), in [-pi/2, 0]
   if (-2.0 * u + std::abs(f.phi) >= bound) return false;  // t - v = phi
-  const double cu = rho, su = -std::sqrt(std::max(0.0, 1.0 - rho * rho));
-  double t, v;  // delta = 0
+  double t, v;                                            // delta = 0
   tauOmega(u, u, su, cu, 0.0, 1.0, cu, xi, eta, f.phi, t, v);
   if (t < -kZero || v < -kZero) return false;
   w = word4("LRLR", t, u, u, v);
@@ -147,7 +156,7 @@ bool LpRmSmLm(const Frame& f, double bound, Word& w) {  // 8.9
   const double u = 2.0 - r;
   if (u > kZero || kHalfPi - u + turnBound(f.phi - kHalfPi) >= bound) return false;
   // atan2(eta, xi) + atan2(r, -2) as one complex product
-  const double t = std::atan2(xi * r - 2.0 * eta, -2.0 * xi - eta * r);
+  const double t = motion::branchFreeAtan2(xi * r - 2.0 * eta, -2.0 * xi - eta * r);
   const double v = wrapPi(f.phi - kHalfPi - t);
   if (t < -kZero || v > kZero) return false;
   w = word4("LRSL", t, -kHalfPi, u, v);
@@ -160,7 +169,7 @@ bool LpRmSmRm(const Frame& f, double bound, Word& w) {  // 8.10
   if (rho < 2.0) return false;
   const double u = 2.0 - rho;
   if (kHalfPi - u + turnBound(f.phi - kHalfPi) >= bound) return false;  // t - v = phi - pi/2
-  const double t = std::atan2(xi, -eta);
+  const double t = motion::branchFreeAtan2(xi, -eta);
   const double v = wrapPi(t + kHalfPi - f.phi);
   if (t < -kZero || v > kZero) return false;
   w = word4("LRSR", t, -kHalfPi, u, v);
@@ -173,7 +182,8 @@ bool LpRmSLmRp(const Frame& f, double bound, Word& w) {  // 8.11
   if (rho2 < 4.0) return false;
   const double u = 4.0 - std::sqrt(rho2 - 4.0);
   if (u > kZero || kPi - u + std::abs(f.phi) >= bound) return false;  // t - v = phi
-  const double t = wrapPi(std::atan2((4.0 - u) * xi - 2.0 * eta, -2.0 * xi + (u - 4.0) * eta));
+  const double t =
+      wrapPi(motion::branchFreeAtan2((4.0 - u) * xi - 2.0 * eta, -2.0 * xi + (u - 4.0) * eta));
   const double v = wrapPi(t - f.phi);
   if (t < -kZero || v < -kZero) return false;
   w = {{'L', 'R', 'S', 'L', 'R'}, {t, -kHalfPi, u, -kHalfPi, v}, 5, 0.0};
@@ -203,10 +213,12 @@ class Shortest {
     if (!formula(f, length_, w)) return;
     length_ = w.length;
     path_.size = w.size;
-    for (int i = 0; i < w.size; ++i) {
-      const int j = reversed ? w.size - 1 - i : i;
+    // All five slots, so that the copy is a fixed-size one (a variable-length loop becomes a
+    // memcpy call); those past the word's size are zero.
+    for (int i = 0; i < 5; ++i) {
+      const int j = reversed && i < w.size ? w.size - 1 - i : i;
       char type = w.types[j];
-      if (mirror && type != 'S') type = type == 'L' ? 'R' : 'L';
+      if (mirror) type = type == 'L' ? 'R' : type == 'R' ? 'L' : type;
       path_.types[i] = type;
       path_.lengths[i] = flip ? -w.lengths[j] : w.lengths[j];
     }
@@ -237,10 +249,10 @@ ReedsSheppPath solve(const Frame& f) {
 
 Frame frameOf(const Pose2& from, const Pose2& to, double radius) {
   const double dx = to.x - from.x, dy = to.y - from.y;
-  const double s1 = std::sin(from.yaw), c1 = std::cos(from.yaw);
   const double phi = wrapPi(to.yaw - from.yaw);
-  return {(c1 * dx + s1 * dy) / radius, (-s1 * dx + c1 * dy) / radius, phi, std::sin(phi),
-          std::cos(phi)};
+  const motion::SinCosPair h = motion::pairedSinCos(motion::Pair{from.yaw, phi});
+  const double s1 = h.sin[0], c1 = h.cos[0];
+  return {(c1 * dx + s1 * dy) / radius, (-s1 * dx + c1 * dy) / radius, phi, h.sin[1], h.cos[1]};
 }
 
 }  // namespace

@@ -25,10 +25,14 @@ struct DubinsPath {
 };
 
 // Shortest forward paths of bounded curvature between two poses. Written from Dubins (1957) and
-// the notation of Shkel & Lumelsky (2001); instead of their 16-class table it prunes words by
-// closed-form lengths and lower bounds (docs/motion-primitives.md), so that a query costs two
-// sincos, five square roots and usually one atan2. Total and deterministic: every finite pair
-// has an answer; nothing asserts.
+// the notation of Shkel & Lumelsky (2001). Instead of their 16-class table (or pruning words by
+// bounds, whose decisions mispredict on random queries), a query solves the words exactly and
+// picks the shortest without branching: the words come in mirrored pairs (a left-first and a
+// right-first one), which two-lane kernels solve at once (tp/motion/paired_trig.hpp). A query
+// costs one paired sincos (both headings), two paired atan2 and two paired square roots for
+// the four CSC words, and, only when some outer circles are within 4 radii, one more of each
+// for RLR and LRL (docs/motion-primitives.md); the same for distance() and shortestPath().
+// Total and deterministic: every finite pair has an answer; nothing asserts.
 class DubinsSolver {
  public:
   // Throws InputError unless the radius is finite and > 0.
@@ -36,7 +40,7 @@ class DubinsSolver {
 
   double turningRadius() const { return radius_; }
   DubinsPath shortestPath(const Pose2& from, const Pose2& to) const;
-  // Length in m of shortestPath(); cheaper (no segment angles are computed).
+  // Length in m of shortestPath(), exactly.
   double distance(const Pose2& from, const Pose2& to) const;
   // The shortest path as a primitive: word "LSR" etc., segment lengths in m.
   Primitive primitive(const Pose2& from, const Pose2& to) const;

@@ -24,7 +24,9 @@ struct ReedsSheppPath {
 // the 48 words come from the paper's 12 base formulas (8.1-8.11, 8.3 and 8.4 sharing one) under
 // its time-flip, reflection and backwards symmetries. The symmetries act on the sin/cos of the
 // goal heading computed once, and a formula's trigonometry is skipped when its cheap part
-// already exceeds the best length. Total and deterministic; nothing asserts.
+// already exceeds the best length; what remains runs on the branch-free kernels of
+// tp/motion/paired_trig.hpp (atan2 for asin and acos too). Total and deterministic; nothing
+// asserts.
 class ReedsSheppSolver {
  public:
   // Throws InputError unless the radius is finite and > 0.
