@@ -19,20 +19,20 @@ add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
 endif()
-if(TP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-
-# libFuzzer targets (tests/fuzz): clang only. Everything is instrumented for coverage and built
-# with ASan + UBSan; only the fuzzers link libFuzzer's main.
-option(TP_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+# libFuzzer targets (tests/fuzz): clang only. They need the whole tree instrumented for
+# coverage (fuzzer-no-link) and built with ASan + UBSan; only the fuzzers link libFuzzer's
+# main, so the tests of such a tree are the sanitizer tests too (scripts/test.sh builds one tree
+# for both). The debug level is the build type's.
+option(TP_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies TP_SANITIZE)" OFF)
 if(TP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "TP_FUZZ=ON needs clang (e.g. CXX=clang++-14 CC=clang-14)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g)
+  set(TP_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(TP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

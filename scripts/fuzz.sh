@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # scripts/fuzz.sh [SECONDS] [BUILD_DIR]: configures BUILD_DIR (default build-fuzz) with clang 14
-# and TP_FUZZ=ON, builds the fuzzers, makes their seed corpora and runs each for SECONDS
-# (default 30), one after the other. Fails when any fuzzer finds a crash, a leak, a hang
+# and TP_FUZZ=ON unless it is configured already (scripts/test.sh passes its build-asan),
+# builds the fuzzers, makes their seed corpora and runs each for SECONDS (default 30), one
+# after the other. Fails when any fuzzer finds a crash, a leak, a hang
 # (-timeout) or a sanitizer report; the input is in BUILD_DIR/fuzz-artifacts/<fuzzer>/.
 set -euo pipefail
 seconds=${1:-30}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${2:-$root/build-fuzz}
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DTP_FUZZ=ON -DTP_BUILD_TESTS=OFF -DTP_BUILD_BENCH=OFF
+  CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DTP_FUZZ=ON -DTP_BUILD_TESTS=OFF \
+    -DTP_BUILD_BENCH=OFF
 fi
 cmake --build "$build" --target tp_fuzzers -j2
 corpus=$build/fuzz-corpus

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# README command 2: set up, build and run the whole test suite twice: a Release build, then a
-# build with -fsanitize=address,undefined.
+# README command 2: set up, build and run the whole test suite twice, a Release build and one
+# with -fsanitize=address,undefined, then every libFuzzer target for 30 s (TP_FUZZ_SECONDS) in
+# a clang 14 build of the readers.
 #   scripts/test.sh [--no-sanitize]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -10,12 +11,16 @@ jobs=$(nproc)
 ctest --test-dir "$root/build" -j "$jobs" --output-on-failure
 
 if [ "${1:-}" != "--no-sanitize" ]; then
+  # -g1 (line tables) is enough for sanitizer reports and compiles ~30 % faster than -g.
   # Bench programs are not run by the tests; skip them in the sanitizer build.
   "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTP_SANITIZE=ON \
-    -DTP_BUILD_BENCH=OFF
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DTP_BUILD_BENCH=OFF
   # The 100 m default-scenario trial runs in the Release pass only: under the sanitizers it
   # takes ~7 minutes, and every part it drives is tested under them on its own.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:fast_unwind_on_malloc=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
     ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure -E '^DefaultScenario\.'
+  # Every fuzzer for a short fixed time in a clang 14 tree of its own (tests/fuzz/README.md);
+  # a finding fails the run.
+  "$root/scripts/fuzz.sh" "${TP_FUZZ_SECONDS:-30}"
 fi

@@ -3,13 +3,14 @@
 # the installed package (find_package(TerrainPlanner)), and checks that the installed tplan
 # loads both its own plugins and the example.
 set -euo pipefail
-build=$1 src=$2 sanitize=${3:-OFF}
+build=$1 src=$2 sanitize=${3:-OFF} compiler=${4:-c++}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
-flags=()
-case "$sanitize" in ON|on|TRUE|true|1) flags=(-DCMAKE_CXX_FLAGS="-fsanitize=address,undefined") ;; esac
+# The tree's own compiler: a plugin built by another one would bring a second sanitizer runtime.
+flags=(-DCMAKE_CXX_COMPILER="$compiler")
+case "$sanitize" in ON|on|TRUE|true|1) flags+=(-DCMAKE_CXX_FLAGS="-fsanitize=address,undefined") ;; esac
 cmake -S "$src/examples/minimal_cost_term" -B "$work/build" -G Ninja \
       -DCMAKE_PREFIX_PATH="$work/prefix" "${flags[@]}" >/dev/null
 cmake --build "$work/build" >/dev/null

@@ -41,7 +41,8 @@ class SlopeCostTest : public ::testing::Test {
 
 TEST_F(SlopeCostTest, ExactOnPlanesIncludingBordersAndSaturates) {
   auto slope = make(10.0);
-  for (auto [a, b] : {std::pair{0.1, -0.2}, {0.5, 0.3}, {-0.05, 0.0}}) {
+  for (const auto& plane : {std::pair{0.1, -0.2}, {0.5, 0.3}, {-0.05, 0.0}}) {
+    const double a = plane.first, b = plane.second;  // clang 14 cannot capture a binding
     TerrainMap m = terrain(0.5, 20, [&](double x, double y) { return a * x + b * y; });
     slope->update(m, m.geometry().full());
     for (float v : m.floatLayer(layers::kCSlope).data()) EXPECT_NEAR(v, std::hypot(a, b), 2e-5);
