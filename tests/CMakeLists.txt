@@ -60,6 +60,7 @@ endforeach()
 
 # The RGator host's replay (hosts/rgator); tp_sim records the logs its key test replays.
 tp_add_test_binary(tp_rgator_tests hosts/rgator tp_rgator tp_sim)
+add_subdirectory(soak)  # issue 11's soak: tp_soak, Soak.ShortRun (tests/soak/README.md)
 
 # Installs the project into a temporary prefix and builds examples/ against it.
 add_test(NAME out_of_tree_plugin
