@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "path_follower.hpp"
 #include "recording_planner.hpp"
@@ -105,6 +106,7 @@ class Patrol {
       state_.speed_mps = 0.0;
       if (!changes.empty()) seedTo(t, next_goal_);
     } else {
+      stop_episode_ = false;
       drive(t);
     }
     checkVehicle(t);
@@ -117,7 +119,9 @@ class Patrol {
 
   // A stop is expected when the planner searched its whole budget and found no way out (posts
   // can wall the vehicle in until one goes away); any other stop is a fault of the pipeline.
+  // A stop and the failed seeds that follow it while the vehicle waits are one episode.
   void noteStop(double t, const TickResult& res) {
+    if (std::exchange(stop_episode_, true)) return;
     const bool searched = res.status.message.rfind("no repair and no global path: ", 0) == 0 &&
                           planner_->last().status.outcome == PlanOutcome::no_path;
     long& count = searched ? r_.safe_stops : r_.unexpected_stops;
@@ -248,15 +252,15 @@ class Patrol {
         nearest = (b.centre - p.position()).norm(), post = b;
     std::snprintf(
         text, sizeof text,
-        "vehicle (%.3f, %.3f, %.3f), post (%.3f, %.3f) r %.3f m, %.3f m off the "
-        "committed path (heading off by %.3f rad), which from the vehicle on is %s%s, though "
-        "%d of its %zu samples there are inadmissible as poses (their least clearance %.3f m); the "
-        "pose itself is %s for the "
-        "evaluator; last action %s (%s)",
-        p.x, p.y, p.yaw, post.centre.x(), post.centre.y(), post.radius_m, last_cross_track_m_,
-        last_heading_error_, e.admissible ? "clear" : "blocked: ", e.reason.c_str(),
-        colliding_samples, to - from + 1, path_clearance, at.admissible ? "clear" : "in collision",
-        toString(last_action_), last_trigger_.c_str());
+        "vehicle (%.3f, %.3f, %.3f), post (%.3f, %.3f) r %.3f m, %.3f m off the committed path "
+        "(heading off by %.3f rad), which from the vehicle on is %s%s, though %d of its %zu "
+        "samples there are inadmissible as poses (their least clearance %.3f m); the pose itself "
+        "is %s for the evaluator; last action %s (%s)",
+        p.x, p.y, wrapAngle(p.yaw), post.centre.x(), post.centre.y(), post.radius_m,
+        last_cross_track_m_, last_heading_error_,
+        e.admissible ? "clear" : "blocked: ", e.reason.c_str(), colliding_samples, to - from + 1,
+        path_clearance, at.admissible ? "clear" : "in collision", toString(last_action_),
+        last_trigger_.c_str());
     return text;
   }
 
@@ -359,7 +363,7 @@ class Patrol {
   double last_cross_track_m_ = 0.0, last_heading_error_ = 0.0;
   HybridAction last_action_ = HybridAction::none;
   std::string last_trigger_;
-  bool in_collision_ = false, progress_astray_ = false;
+  bool in_collision_ = false, progress_astray_ = false, stop_episode_ = false;
   double tick_ms_sum_ = 0.0;
   long tick_calls_ = 0;
   std::uint64_t digest_ = 0xcbf29ce484222325ull;
