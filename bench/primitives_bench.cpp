@@ -29,6 +29,16 @@ struct Pairs {
   std::vector<tp::Pose2> from, to;
 };
 
+// Runs `query(i)` over the pairs in turn, one per benchmark iteration.
+template <class Query>
+void eachPair(benchmark::State& state, Query query) {
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(query(i));
+    i = (i + 1) & (kPairs - 1);
+  }
+}
+
 const Pairs& pairs() {
   static const Pairs p = [] {
     Pairs out;
@@ -71,33 +81,21 @@ struct OmplPairs {
 void BM_DubinsShortestPath_TerrainPlanner(benchmark::State& state) {
   const tp::DubinsSolver solver(kRadius);
   const Pairs& p = pairs();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.shortestPath(p.from[i], p.to[i]));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) { return solver.shortestPath(p.from[i], p.to[i]); });
 }
 BENCHMARK(BM_DubinsShortestPath_TerrainPlanner);
 
 void BM_DubinsDistance_TerrainPlanner(benchmark::State& state) {
   const tp::DubinsSolver solver(kRadius);
   const Pairs& p = pairs();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.distance(p.from[i], p.to[i]));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) { return solver.distance(p.from[i], p.to[i]); });
 }
 BENCHMARK(BM_DubinsDistance_TerrainPlanner);
 
 void BM_DubinsShortestPath_OMPL(benchmark::State& state) {
   auto space = std::make_shared<ob::DubinsStateSpace>(kRadius);
   const OmplPairs p(space);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(space->dubins(p.from[i], p.to[i]));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) { return space->dubins(p.from[i], p.to[i]); });
 }
 BENCHMARK(BM_DubinsShortestPath_OMPL);
 
@@ -120,22 +118,14 @@ const Pairs& shuffledPairs() {
 void BM_DubinsShortestPathShuffled_TerrainPlanner(benchmark::State& state) {
   const tp::DubinsSolver solver(kRadius);
   const Pairs& p = shuffledPairs();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.shortestPath(p.from[i], p.to[i]));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) { return solver.shortestPath(p.from[i], p.to[i]); });
 }
 BENCHMARK(BM_DubinsShortestPathShuffled_TerrainPlanner);
 
 void BM_DubinsShortestPathShuffled_OMPL(benchmark::State& state) {
   auto space = std::make_shared<ob::DubinsStateSpace>(kRadius);
   const OmplPairs p(space, shuffledPairs());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(space->dubins(p.from[i], p.to[i]));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) { return space->dubins(p.from[i], p.to[i]); });
 }
 BENCHMARK(BM_DubinsShortestPathShuffled_OMPL);
 
@@ -161,11 +151,9 @@ const Angles& angles() {
 
 void BM_TwoSinCos_Paired(benchmark::State& state) {
   const Angles& x = angles();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(tp::motion::pairedSinCos(tp::motion::Pair{x.a[i], x.b[i]}));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) {
+    return tp::motion::pairedSinCos(tp::motion::Pair{x.a[i], x.b[i]});
+  });
 }
 BENCHMARK(BM_TwoSinCos_Paired);
 
@@ -209,33 +197,21 @@ BENCHMARK(BM_TwoAtan2_Libm);
 void BM_ReedsSheppShortestPath_TerrainPlanner(benchmark::State& state) {
   const tp::ReedsSheppSolver solver(kRadius);
   const Pairs& p = pairs();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.shortestPath(p.from[i], p.to[i]));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) { return solver.shortestPath(p.from[i], p.to[i]); });
 }
 BENCHMARK(BM_ReedsSheppShortestPath_TerrainPlanner);
 
 void BM_ReedsSheppShortestPathShuffled_TerrainPlanner(benchmark::State& state) {
   const tp::ReedsSheppSolver solver(kRadius);
   const Pairs& p = shuffledPairs();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.shortestPath(p.from[i], p.to[i]));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) { return solver.shortestPath(p.from[i], p.to[i]); });
 }
 BENCHMARK(BM_ReedsSheppShortestPathShuffled_TerrainPlanner);
 
 void BM_ReedsSheppShortestPath_OMPL(benchmark::State& state) {
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(kRadius);
   const OmplPairs p(space);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(space->reedsShepp(p.from[i], p.to[i]));
-    i = (i + 1) & (kPairs - 1);
-  }
+  eachPair(state, [&](std::size_t i) { return space->reedsShepp(p.from[i], p.to[i]); });
 }
 BENCHMARK(BM_ReedsSheppShortestPath_OMPL);
 
