@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # README command 2: set up, build and run the whole test suite twice, a Release build and one
-# with -fsanitize=address,undefined, then every libFuzzer target for 30 s (TP_FUZZ_SECONDS) in
-# a clang 14 build of the readers.
+# with -fsanitize=address,undefined, then every libFuzzer target on 25000 seeded inputs
+# (TP_FUZZ_RUNS) in a clang 14 build of the readers.
 #   scripts/test.sh [--no-sanitize]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,7 +20,7 @@ if [ "${1:-}" != "--no-sanitize" ]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:fast_unwind_on_malloc=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
     ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure -E '^DefaultScenario\.'
-  # Every fuzzer for a short fixed time in a clang 14 tree of its own (tests/fuzz/README.md);
-  # a finding fails the run.
-  "$root/scripts/fuzz.sh" "${TP_FUZZ_SECONDS:-30}"
+  # Every fuzzer for a fixed, seeded number of inputs in a clang 14 tree of its own
+  # (tests/fuzz/README.md): the same inputs on every run, so a finding reproduces by hand.
+  "$root/scripts/fuzz.sh" "${TP_FUZZ_RUNS:-25000}"
 fi

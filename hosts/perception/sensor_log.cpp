@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "csv_rows.hpp"
+#include "pcd_header.hpp"
 #include "tp/diagnostics.hpp"
 #include "tp/io/native_map_io.hpp"
 
@@ -355,42 +356,31 @@ void SensorLogReader::readSightings() {
 
 namespace {
 
-// PCL 1.13 trusts a header's layout: a field past the end of the point, or fewer data bytes than
-// width x height x point_step, makes fromPCLPointCloud2 read past the buffer (found by the PCD
-// fuzzer, tests/fuzz). Every reader of the blob may rely on both after this.
-void checkPcdLayout(const pcl::PCLPointCloud2& blob, const std::string& file) {
-  for (const pcl::PCLPointField& f : blob.fields) {
-    const std::uint64_t size = std::uint64_t(pcl::getFieldSize(f.datatype)) * f.count;
-    if (size == 0 || std::uint64_t(f.offset) + size > blob.point_step)
-      throw InputError(file + ": corrupt PCD file (field '" + f.name + "' at byte " +
-                       std::to_string(f.offset) + " with " + std::to_string(size) +
-                       " bytes does not fit a point of " + std::to_string(blob.point_step) +
-                       " bytes)");
-  }
-  const std::uint64_t points = std::uint64_t(blob.width) * blob.height;
-  if (blob.data.size() / std::max<std::uint64_t>(blob.point_step, 1) < points)
-    throw InputError(file + ": truncated PCD file (" + std::to_string(blob.data.size()) +
-                     " data bytes for " + std::to_string(points) + " points of " +
-                     std::to_string(blob.point_step) + " bytes)");
+// What PCL read must be what the vetted header says: one layout for every reader of the blob.
+void checkPclAgrees(const pcl::PCLPointCloud2& blob, const PcdHeader& h, const std::string& file) {
+  bool same = blob.fields.size() == h.fields.size() && blob.point_step == h.point_step &&
+              std::uint64_t(blob.width) * blob.height == h.points &&
+              blob.data.size() == h.points * h.point_step;
+  for (std::size_t i = 0; same && i < h.fields.size(); ++i)
+    same = blob.fields[i].offset == h.fields[i].offset &&
+           blob.fields[i].count == h.fields[i].count &&
+           unsigned(pcl::getFieldSize(blob.fields[i].datatype)) == h.fields[i].size;
+  if (!same)
+    throw InputError(file + ": corrupt PCD file (PCL read another layout than its header gives)");
 }
 
 }  // namespace
 
-// pcl::PCDReader::read() of PCL 1.13 dereferences the first field unchecked and crashes on a
-// header without fields (PCL issue #5854, fixed in 1.14), so the header is vetted first.
+// pcl::PCDReader of PCL 1.13 trusts the header (pcd_header.hpp), so no byte reaches it unvetted.
 pcl::PCLPointCloud2 readPcdBlob(const std::string& file, Eigen::Vector4f* sensor_origin,
                                 Eigen::Quaternionf* sensor_orientation) {
+  const PcdHeader header = readPcdHeader(file);
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
-  int pcd_version = 0, data_type = 0;
-  unsigned int data_idx = 0;
+  int pcd_version = 0;
   try {
-    if (reader.readHeader(file, blob, origin, orientation, pcd_version, data_type, data_idx) < 0)
-      throw InputError(file + ": corrupt PCD file (bad header)");
-    if (blob.fields.empty())
-      throw InputError(file + ": corrupt PCD file (its header has no fields)");
     if (reader.read(file, blob, origin, orientation, pcd_version) < 0)
       throw InputError(file + ": corrupt or truncated PCD file");
   } catch (const InputError&) {
@@ -398,7 +388,7 @@ pcl::PCLPointCloud2 readPcdBlob(const std::string& file, Eigen::Vector4f* sensor
   } catch (const std::exception& e) {  // pcl::IOException, std::out_of_range from the parser
     throw InputError(file + ": corrupt PCD file (" + e.what() + ")");
   }
-  checkPcdLayout(blob, file);
+  checkPclAgrees(blob, header, file);
   if (sensor_origin) *sensor_origin = origin;
   if (sensor_orientation) *sensor_orientation = orientation;
   return blob;

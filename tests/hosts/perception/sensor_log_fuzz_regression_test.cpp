@@ -38,5 +38,30 @@ TEST(SensorLogFuzzRegression, ACloudShorterThanItsHeaderIsAnInputError) {
   EXPECT_THROW(reader.scan(0), InputError);
 }
 
+// A binary_compressed cloud whose block says it unpacks to 4 bytes where its 5 points need 60:
+// pcl::PCDReader (PCL 1.13) sized its buffer from the block and then copied all 5 points
+// (heap-buffer-overflow inside PCL, which CI's fuzzer saw only as a corrupted heap later, in
+// another input). readPcdHeader() now refuses it before PCL reads the file.
+TEST(SensorLogFuzzRegression, ACompressedBlockSmallerThanItsPointsIsAnInputError) {
+  test::TempDir dir;
+  const SensorLogReader reader(logWithCloud(dir, "pcd_compressed_block_too_small.pcd"));
+  try {
+    (void)reader.scan(0);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unpacks to 4 bytes, not the 60"), std::string::npos)
+        << e.what();
+  }
+}
+
+// A binary cloud whose data begins with "COLUMNS": pcl::PCDReader::readHeader (PCL 1.13) reads
+// on after DATA, takes the line for a FIELDS line and then reads freed memory
+// (heap-use-after-free in pcl::PCDReader::read).
+TEST(SensorLogFuzzRegression, DataThatBeginsLikeAHeaderLineIsAnInputError) {
+  test::TempDir dir;
+  const SensorLogReader reader(logWithCloud(dir, "pcd_data_begins_with_columns.pcd"));
+  EXPECT_THROW(reader.scan(0), InputError);
+}
+
 }  // namespace
 }  // namespace tp::perception
