@@ -11,6 +11,8 @@ namespace tp {
 
 namespace {
 
+constexpr double kGrazeLength = 1e-5;  // m of arc (integrateSegment)
+
 void overLimit(EdgeEvaluation& out, double s) {
   out.admissible = false, out.over_limit = true, out.check = "cost_limit";
   out.reason = "J exceeds the cost limit", out.at_s = s;
@@ -155,11 +157,25 @@ void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment&
   // Each sub-interval lies in one cell: checking the footprint of that cell for every heading
   // bin the sub-interval sweeps covers every pose of it (the table is conservative per cell and
   // per bin), so admissibility is exact on the grid, not sampled.
+  // A sub-interval shorter than kGrazeLength is an arc grazing a grid line (an apex within
+  // ~1e-11 m of it): which side it falls on is rounding (the same motion rebuilt from a path's
+  // samples, or from an unwrapped yaw, differs by ~1e-15 m), so it is not checked, and is priced
+  // with the next cell checked. The body moves less than kGrazeLength meanwhile.
+  double longest = 0.0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    longest = std::max(longest, cuts[i + 1] - cuts[i]);
+  const bool may_graze = longest >= kGrazeLength;  // then one sub-interval at least is checked
+  double grazed = 0.0;
+  CellIndex priced{-1 << 30, 0};
   CellIndex last_cell{-1 << 30, 0};
   long last_bin = -1L << 40;
   for (std::size_t i = 0; i + 1 < cuts.size() && out.admissible; ++i) {
     const double a = cuts[i], b = cuts[i + 1], h = b - a;
     if (h <= 1e-12) continue;
+    if (may_graze && h < kGrazeLength) {
+      grazed += h;
+      continue;
+    }
     const Pose2 mid = arc.at(sign * 0.5 * (a + b));
     if (!g.containsWorld(mid.position())) {
       out.admissible = false, out.check = "map", out.reason = "the edge leaves the map";
@@ -176,9 +192,11 @@ void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment&
       footprintClear({mid.x, mid.y, k * bin}, c, out, s0 + a);
     }
     if (!out.admissible) return;
-    out.cost += h * rasterIntegrand(c);
+    out.cost += (h + grazed) * rasterIntegrand(c);
+    grazed = 0.0, priced = c;
     if (limit.exceeded(out.cost, s0 + b)) return overLimit(out, s0 + b);
   }
+  if (grazed > 0.0 && out.admissible) out.cost += grazed * rasterIntegrand(priced);
   if (out.admissible && !pose_terms_.empty()) integratePoseTerms(arc, len, sign, s0, limit, out);
 }
 

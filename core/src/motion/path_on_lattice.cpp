@@ -23,15 +23,29 @@ std::size_t firstLatticeSample(const StateLattice& lattice, const Path& path, st
   return path.size();
 }
 
-std::size_t nearestSample(const Path& path, const Pose2& pose, std::size_t from, double window_m) {
+namespace {
+std::size_t nearestIn(const Path& path, const Pose2& pose, std::size_t from, double window_m,
+                      bool stop_at_cusp) {
   std::size_t best = from;
   double best_d = INFINITY;
   for (std::size_t i = from; i < path.size(); ++i) {
     if (path[i].s - path[from].s > window_m) break;
     const double d = std::hypot(path[i].pose.x - pose.x, path[i].pose.y - pose.y);
     if (d < best_d) best_d = d, best = i;
+    if (stop_at_cusp && i > from && i + 1 < path.size() && path[i + 1].reverse != path[i].reverse)
+      break;
   }
   return best;
+}
+}  // namespace
+
+std::size_t nearestSample(const Path& path, const Pose2& pose, std::size_t from, double window_m) {
+  return nearestIn(path, pose, from, window_m, false);
+}
+
+std::size_t nearestSampleBeforeCusp(const Path& path, const Pose2& pose, std::size_t from,
+                                    double window_m) {
+  return nearestIn(path, pose, from, window_m, true);
 }
 
 }  // namespace tp

@@ -18,6 +18,7 @@ using Clock = SteadyClock;
 
 // Pieces of the committed path are at most this long, so that a map change re-prices little.
 constexpr double kPieceLength = 2.0;
+constexpr double kProgressSlack = 0.5;  // m the progress may run ahead of the vehicle's travel
 // Sample spacing of a backtrack motion put in front of a re-seed.
 constexpr double kLeadInStep = 0.05;
 
@@ -206,9 +207,14 @@ void HybridPipeline::reprice(std::size_t first, std::size_t last) {
   }
 }
 
-void HybridPipeline::advance(const Pose2& vehicle, double window_m) {
-  // The vehicle moves forward along the path: search a few metres ahead of the last match.
-  progress_ = nearestSample(committed_, vehicle, progress_, window_m);
+// A path can come back near itself (a detour's loop, a backtrack that the new path retraces),
+// and the nearest sample a few metres on can then lie on the later pass. So the match moves on
+// by what the vehicle drove since the last call (plus slack for the follower's lag and a
+// skipped tick), never past a cusp the vehicle has not reached.
+void HybridPipeline::advance(const Pose2& vehicle) {
+  const double moved = std::hypot(vehicle.x - last_vehicle_.x, vehicle.y - last_vehicle_.y);
+  last_vehicle_ = vehicle;
+  progress_ = nearestSampleBeforeCusp(committed_, vehicle, progress_, moved + kProgressSlack);
 }
 
 void HybridPipeline::recheck(const std::vector<CellRegion>& changed) {
@@ -425,7 +431,8 @@ bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r, P
     backbone = std::move(lead_in);
   }
   commit(std::move(backbone));
-  advance(vehicle, INFINITY);
+  progress_ = nearestSample(committed_, vehicle);  // anywhere along a path adopted whole
+  last_vehicle_ = vehicle;
   r.path_changed = true;
   const auto t0 = Clock::now();
   const std::size_t k = spliceIndex();

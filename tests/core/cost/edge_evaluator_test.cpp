@@ -215,6 +215,36 @@ TEST_F(EdgeEvaluatorTest, ReportsWhyAnEdgeIsInadmissible) {
   EXPECT_EQ(off.check, "map");
 }
 
+// An arc whose apex grazes the last row of cells where the body still fits the map: 1e-13 m
+// either side is rounding (the soak's re-seed was admitted by the planner and refused by the
+// pipeline's re-check of the same motion rebuilt from samples), and gets one answer; a
+// micrometre over is over.
+TEST_F(EdgeEvaluatorTest, AnArcGrazingACellBoundaryGetsOneAnswerWhateverTheRounding) {
+  terms_.push_back({"slope", 1.0, 1.5, plugin("slope")});
+  const auto& e = evaluator();
+  const auto straight = [&](double y) {
+    return e.evaluate({{0.0, y, 0.0}, "S", {{'S', 0.0, 1.0}}});
+  };
+  double top = NAN;  // the cell boundary above which the footprint leaves the map
+  for (int k = 150; k < 200 && std::isnan(top); ++k)
+    if (!straight(-10.0 + 0.1 * k + 1e-6).admissible) top = -10.0 + 0.1 * k;
+  ASSERT_FALSE(std::isnan(top));
+  ASSERT_TRUE(straight(top - 1e-6).admissible);
+  ASSERT_EQ(straight(top + 1e-6).check, "map");
+  // Right turn (R = 0.5 m) from heading 0.5 rad to -0.5 rad: the apex is 0.5 (1 - cos 0.5)
+  // above the start.
+  const auto arc = [&](double apex_over) {
+    const double y0 = top + apex_over - 0.5 * (1.0 - std::cos(0.5));
+    return e.evaluate({{0.0, y0, 0.5}, "R", {{'R', -2.0, 0.5}}});
+  };
+  for (const double d : {-1e-6, -1e-13, -1e-15, 0.0, 1e-15, 1e-14, 1e-13}) {
+    const EdgeEvaluation r = arc(d);
+    EXPECT_TRUE(r.admissible) << "apex " << d << " m over: " << r.reason;
+    EXPECT_NEAR(r.cost, 0.5, 1e-9) << d;  // flat ground: J is the length, graze or not
+  }
+  EXPECT_EQ(arc(1e-6).check, "map");
+}
+
 // The clearance grows the body the planner checks: an edge whose body passes 5 cm beside a
 // post is admissible without it and collides with 10 cm of clearance.
 TEST_F(EdgeEvaluatorTest, ClearanceGrowsTheCheckedBody) {

@@ -366,5 +366,66 @@ TEST(HybridPipeline, ABackboneFromElsewhereIsRecheckedBeforeItIsDriven) {
   EXPECT_THAT(r.status.message, HasSubstr("not drivable"));
 }
 
+// A path of constant-curvature legs {curvature, signed length} from `start`, a sample every
+// 5 cm (as the pipeline's paths), each sample with the leg's curvature and direction.
+Path legs(Pose2 start, const std::vector<std::pair<double, double>>& pieces) {
+  Path path{{start, 0.0, pieces.front().first, pieces.front().second < 0}};
+  for (const auto& [kappa, length] : pieces) {
+    path.back().curvature = kappa;
+    path.back().reverse = length < 0;
+    const int n = int(std::lround(std::abs(length) / 0.05));
+    for (int k = 1; k <= n; ++k)
+      path.push_back({advanceAlongArc(start, kappa, length * k / n),
+                      path.back().s + std::abs(length) / n, kappa, length < 0});
+    start = path.back().pose;
+  }
+  return path;
+}
+
+// Drives the vehicle through `path`'s samples (offset by `offset`) one tick each; returns, per
+// tick, the sample the pipeline's progress is on.
+std::vector<std::size_t> progressWhileDriving(HybridPipeline& h, const Path& path,
+                                              Eigen::Vector2d offset) {
+  std::vector<std::size_t> at;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Pose2 v{path[i].pose.x + offset.x(), path[i].pose.y + offset.y(), path[i].pose.yaw};
+    (void)h.tick(0.01 * double(i), v, {});
+    at.push_back(h.progress());
+  }
+  return at;
+}
+
+// A detour that loops 360 degrees passes its own entry again: the vehicle entering the loop is
+// as near the samples after it as to those it is on, and the progress must stay with the
+// vehicle (the soak's t = 2630.6 s: it jumped over the loop, which was then not re-checked).
+TEST(HybridPipeline, TheProgressFollowsTheVehicleThroughALoopThatCrossesItself) {
+  World w(config());
+  HybridPipeline h(w.p, kParams);
+  const Path path = legs(kStart, {{0.0, 4.0}, {2.0, M_PI}, {0.0, 6.0}});  // R 0.5 m: the Jackal's
+  ASSERT_EQ(h.startWith(path, Pose2{13, 12, 0}, kStart).action, HybridAction::seeded);
+  ASSERT_EQ(h.committed().size(), path.size());
+  // 1 cm to the right: entering the loop, the straight on after it is nearer than the loop.
+  const std::vector<std::size_t> at = progressWhileDriving(h, path, {0.0, -0.01});
+  for (std::size_t i = 0; i < at.size(); ++i)
+    ASSERT_NEAR(path[at[i]].s, path[i].s, 0.1) << "tick " << i;
+}
+
+// A stretch in reverse that comes back close to the way forward (a backtrack): until the
+// vehicle has reached the cusp, the progress stays before it.
+TEST(HybridPipeline, TheProgressDoesNotPassACuspBeforeTheVehicle) {
+  World w(config());
+  HybridPipeline h(w.p, kParams);
+  const Path path = legs(kStart, {{0.0, 4.0}, {0.2, -3.0}});
+  std::size_t cusp = 0;
+  while (!path[cusp + 1].reverse) ++cusp;
+  ASSERT_EQ(h.startWith(path, Pose2{6, 12.9, 0}, kStart).action, HybridAction::seeded);
+  // 1 cm towards the reverse arc: near the cusp its samples are nearer than the forward ones.
+  const std::vector<std::size_t> at = progressWhileDriving(h, path, {0.0, 0.01});
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    if (i <= cusp) ASSERT_LE(at[i], cusp) << "tick " << i;
+    ASSERT_NEAR(path[at[i]].s, path[i].s, 0.1) << "tick " << i;
+  }
+}
+
 }  // namespace
 }  // namespace tp

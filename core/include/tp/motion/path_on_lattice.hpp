@@ -20,5 +20,10 @@ std::size_t firstLatticeSample(const StateLattice& lattice, const Path& path, st
 // length past it.
 std::size_t nearestSample(const Path& path, const Pose2& pose, std::size_t from = 0,
                           double window_m = INFINITY);
+// nearestSample() for a vehicle that drives the path: the window also ends at the first cusp
+// after `from` (a change of `reverse`), so the stretch after a cusp, which often retraces the
+// one before it, is matched only once the vehicle has reached the cusp.
+std::size_t nearestSampleBeforeCusp(const Path& path, const Pose2& pose, std::size_t from,
+                                    double window_m);
 
 }  // namespace tp

@@ -95,7 +95,7 @@ class HybridPipeline {
   void recheck(const std::vector<CellRegion>& changed);
   std::string triggerAhead() const;
   bool withinLookahead(const Piece& piece) const;
-  void advance(const Pose2& vehicle, double window_m = 5.0);
+  void advance(const Pose2& vehicle);
   void repairOrReseed(const Pose2& vehicle, TickResult& r);
   std::string tryRepair(const PlanBudget& budget, TickResult& r, bool& unfinished);
   bool blockedWithin(double distance_m) const;
@@ -114,6 +114,7 @@ class HybridPipeline {
   Path backbone_, committed_;
   std::vector<Piece> pieces_;
   std::size_t progress_ = 0;
+  Pose2 last_vehicle_;  // where advance() last saw the vehicle
   bool stopped_ = false;
   double repair_spent_ms_ = -1.0;  // >= 0 while a repair goes on over several ticks
   DrivenTrail trail_;
