@@ -58,7 +58,10 @@ GroundModel::Neighbourhood GroundModel::neighbourhood(CellIndex c) const {
 }
 
 float GroundModel::elevation(CellIndex c) const {
-  if (ground_[index(c)]) return mosaic_.mean(c);
+  return ground_[index(c)] ? mosaic_.mean(c) : groundAround(c);
+}
+
+float GroundModel::groundAround(CellIndex c) const {
   const float correction = grid_.at(c);
   return correction == 0.0f ? prior_[c] : prior_[c] + correction;  // NaN stays unknown
 }

@@ -63,6 +63,9 @@ class GroundModel {
   }
   // What the belief's elevation layer should hold at `c`.
   float elevation(CellIndex c) const;
+  // The ground at `c` as the ground cells around measure it (the prior plus its measured
+  // error), whatever `c`'s own mosaic: what an obstacle's cell holds.
+  float groundAround(CellIndex c) const;
   // Whether the surface observed at `c` is level with the terrain: within obstacle_min_height_m
   // of the prior as the ground around corrects it. Not so on a boulder's top or a pit's floor,
   // nor where `c` was never observed or the prior is unknown.

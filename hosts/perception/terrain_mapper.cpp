@@ -118,9 +118,9 @@ std::vector<MapChange> TerrainMapper::integrate(const LidarScan& scan) {
   classifyGround();
   recordHits();
   classifyGround();  // the cells around those that started to stand
-  writeElevation();
   if (scans_ % params_.octree_every_n_scans == 0) integrateOctree(origin);
   projectOccupancy();
+  writeElevation();  // after the occupancy: an obstacle's cells get the ground under it
   ++scans_;
   last_.total_ms = msSince(t0);
   return finish();
@@ -228,9 +228,11 @@ void TerrainMapper::classifyGround() {
 void TerrainMapper::writeElevation() {
   const auto t0 = SteadyClock::now();
   FloatLayer& elevation = belief_.floatLayer(layers::kElevation);
+  const FloatLayer& occupancy = belief_.floatLayer(layers::kOccupancy);
   const double threshold = params_.elevation_update_threshold_m;
   for (const CellIndex& c : elevation_cells_.cells()) {
-    const float value = ground_.elevation(c);
+    const float value =
+        isOccupied(occupancy[c]) ? ground_.groundAround(c) : ground_.elevation(c);
     float& written = elevation[c];
     if (std::isnan(value) ? std::isnan(written) : std::abs(double(value) - written) <= threshold)
       continue;
@@ -432,6 +434,7 @@ void TerrainMapper::setOccupancy(CellIndex cell, float value) {
   col.undecided -= current != 0.0f;
   current = value;
   occupancy_changed_.insert(cell);
+  elevation_cells_.insert(cell);  // an obstacle's cell holds the ground around, not its mosaic
 }
 
 std::vector<MapChange> TerrainMapper::observeSoil(

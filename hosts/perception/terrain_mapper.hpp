@@ -38,7 +38,10 @@ namespace tp::perception {
 //
 // Ground and elevation: GroundModel tells which mosaic cells are ground (not an obstacle's
 // face) from their neighbours; the belief's elevation is the mosaic there, the ground around
-// elsewhere on observed cells, the prior on cells never observed.
+// elsewhere on observed cells, the prior on cells never observed. An occupied cell gets the
+// ground around it even where its mosaic passed for ground (a boulder's flat top, wider than
+// the ground test's radius): the elevation is the terrain's, so that the slope and attitude
+// terms do not see an obstacle as a cliff around it (the collision check keeps the obstacle).
 //
 // Occupancy projection: a cell's obstacle band is the voxels of its column whose centres lie
 // in [g + obstacle_min_height_m, g + obstacle_max_height_m], g its ground (GroundModel). The

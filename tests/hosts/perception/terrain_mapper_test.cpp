@@ -274,6 +274,35 @@ TEST(TerrainMapper, APriorObstacleWhoseTopIsSeenIsNotClearedByTheFreeSpaceAboveI
     for (int ix = ghost.ix0; ix < ghost.ix1; ++ix) EXPECT_EQ(occ(ix, iy), 0.0f) << ix << "," << iy;
 }
 
+// A boulder wider than the ground test's radius: the middle of its flat top has only top cells
+// around, so its mosaic passes for ground there. The obstacle's cells hold the ground around
+// it all the same (the collision check has the boulder), not a 0.5 m step that the slope term
+// would turn into a lethal ring around it.
+TEST(TerrainMapper, AnObstaclesCellsHoldTheGroundAroundItNotItsTop) {
+  FlatWorld w;
+  w.scene.boxes.push_back({world(13.0, 9.0, -1.0), world(15.0, 11.0, 0.5)});
+  TerrainMap belief = prior(200, 200, 0.0f, kUnknown);
+  TerrainMapper mapper(belief, everyScan());
+  NormalSource noise(5);
+  for (int i = 0; i < 15; ++i) {
+    const Eigen::Vector3d sensor = w.sensor + Eigen::Vector3d(0.1 * i - 2.0, 0.0, 0.4);
+    mapper.integrate(scanScene(w.scene, w.lidar, sensor, 0.0, &noise));
+  }
+  const FloatLayer& occ = layer(belief, layers::kOccupancy);
+  const FloatLayer& z = layer(belief, layers::kElevation);
+  int occupied = 0, top_cells = 0;
+  for (int iy = 90; iy < 110; ++iy)
+    for (int ix = 130; ix < 150; ++ix) {
+      if (occ(ix, iy) != 1.0f) continue;
+      ++occupied;
+      top_cells += mapper.mosaic().observed({ix, iy}) &&
+                   std::abs(mapper.mosaic().mean({ix, iy}) - 0.5f) < 0.05f;
+      EXPECT_NEAR(z(ix, iy), 0.0f, 0.05f) << ix << "," << iy;
+    }
+  EXPECT_GT(occupied, 40);
+  EXPECT_GT(top_cells, 20);  // the case at stake: cells whose lowest return is the top
+}
+
 TEST(TerrainMapper, OverhangsAboveTheBandAreNotObstacles) {
   FlatWorld w;
   const Box roof{world(10.5, 8.0, 1.7), world(14.0, 12.0, 1.9)};
