@@ -30,7 +30,7 @@ struct Drive {
   std::vector<tp::test::Box> prior_obstacles;
 };
 
-Drive makeDrive(double sensor_height) {
+Drive makeDrive(double sensor_height, const tp::test::LidarModel& lidar) {
   Drive d;
   d.scene.slope_x = kSlope;
   std::mt19937_64 rng(42);
@@ -44,8 +44,6 @@ Drive makeDrive(double sensor_height) {
     d.scene.boxes.push_back({{x - r, y - r, g - 1.0}, {x + r, y + r, g + 1.0}});
     if (i % 2 == 0) d.prior_obstacles.push_back(d.scene.boxes.back());
   }
-  tp::test::LidarModel lidar;
-  lidar.range_noise_sd_m = 0.02;
   tp::test::NormalSource noise(7);
   for (int i = 0; i < kScans; ++i) {
     const double x = 10.0 + 0.1 * i;
@@ -68,13 +66,30 @@ tp::TerrainMap makePrior(const Drive& d) {
   return map;
 }
 
-void BM_MappingScan(benchmark::State& state) {
+// The SPEC §3 LiDAR.
+tp::test::LidarModel spec16() {
+  tp::test::LidarModel lidar;
+  lidar.range_noise_sd_m = 0.02;
+  return lidar;
+}
+
+// A 128-channel, 1024-azimuth spinning LiDAR (360 deg): ~64 k returns a scan on this scene
+// (the rays above the horizon see nothing), issue 9's ingestion budget of 10 ms a cloud.
+tp::test::LidarModel dense64k() {
+  tp::test::LidarModel lidar = spec16();
+  lidar.channels = 128;
+  lidar.fov_horizontal_deg = 360.0;
+  lidar.azimuth_step_deg = 360.0 / 1024.0;
+  return lidar;
+}
+
+void mappingScan(benchmark::State& state, const tp::test::LidarModel& lidar) {
   MappingParams p;
   p.octree_resolution_m = 0.01 * double(state.range(0));
   p.clearing_range_m = double(state.range(1));
   p.octree_every_n_scans = int(state.range(3));
   p.region_tile_cells = int(state.range(4));
-  const Drive drive = makeDrive(0.01 * double(state.range(2)));
+  const Drive drive = makeDrive(0.01 * double(state.range(2)), lidar);
   const tp::TerrainMap prior = makePrior(drive);
   auto belief = std::make_unique<tp::TerrainMap>(prior);
   auto mapper = std::make_unique<TerrainMapper>(*belief, p);
@@ -115,6 +130,9 @@ void BM_MappingScan(benchmark::State& state) {
   state.counters["free_voxels"] = double(total.octree_free_voxels) / n;
   state.counters["octree_nodes"] = double(mapper->octree().nodeCount());
 }
+void BM_MappingScan(benchmark::State& state) { mappingScan(state, spec16()); }
+void BM_MappingScan64k(benchmark::State& state) { mappingScan(state, dense64k()); }
+
 // The defaults at the Jackal's mount height (0.35 m, hosts/sim/lidar) first; then the octree
 // at every scan and at every third, a finer octree, clearing to the full 30 m, an R-Gator-high
 // sensor (2 m), and the changes as 3.2 m tiles.
@@ -126,6 +144,14 @@ BENCHMARK(BM_MappingScan)
     ->Args({20, 30, 35, 2, 0})
     ->Args({20, 10, 200, 2, 0})
     ->Args({20, 10, 35, 2, 32})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(kScans);
+// Issue 9's ingestion budget: one ~64 k-point cloud through the whole mapping, at the Jackal's
+// and the R-Gator's mount height, the octree every scan and every second.
+BENCHMARK(BM_MappingScan64k)
+    ->Args({20, 10, 35, 1, 0})
+    ->Args({20, 10, 35, 2, 0})
+    ->Args({20, 10, 200, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(kScans);
 
