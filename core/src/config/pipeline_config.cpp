@@ -291,7 +291,8 @@ const ParamSchema& hybridSchema() {
                    "rows; the costs lag by a few ticks); 0 = a whole delivery in its tick"),
       numberParam("backtrack_m", 3.0, "m", 0.0, 100.0,
                   "when no global path leads out from the vehicle, it backs up this far along "
-                  "the trail it drove and re-seeds from there; 0 = never"),
+                  "the trail it drove (all of a shorter trail, if 0.5 m at least) and re-seeds "
+                  "from there; 0 = never"),
       integerParam("max_backtracks", 3, 0, 1000, "backtracks in one run, at most"),
       numberParam("lookahead_m", 15.0, "m", 0.5, 1.0e4,
                   "triggers look this far along the committed path; keep it below the "

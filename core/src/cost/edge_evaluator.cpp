@@ -89,8 +89,8 @@ double EdgeEvaluator::poseIntegrand(const OrientedPose& p, EdgeEvaluation& out, 
   return v;
 }
 
-bool EdgeEvaluator::footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluation& out,
-                                   double s) const {
+bool EdgeEvaluator::footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluation& out, double s,
+                                   bool terrain) const {
   const GridGeometry& g = map_->geometry();
   auto reject = [&](const char* check, std::string why, CellIndex c) {
     out.admissible = false, out.check = check, out.reason = std::move(why), out.cell = c;
@@ -122,6 +122,7 @@ bool EdgeEvaluator::footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluat
       }
       continue;
     }
+    if (!terrain) continue;
     const CellIndex o = footprint_.bin(b)[k];
     return reject("lethal", "lethal terrain under the footprint",
                   {centre.ix + o.ix, centre.iy + o.iy});
@@ -189,15 +190,17 @@ void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment&
     for (long k = b0; k <= b1 && out.admissible; ++k) {
       if (c == last_cell && k == last_bin) continue;
       last_cell = c, last_bin = k;
-      footprintClear({mid.x, mid.y, k * bin}, c, out, s0 + a);
+      footprintClear({mid.x, mid.y, k * bin}, c, out, s0 + a, limit.terrain);
     }
     if (!out.admissible) return;
-    out.cost += (h + grazed) * rasterIntegrand(c);
+    out.cost += (h + grazed) * (limit.terrain ? rasterIntegrand(c) : 1.0);
     grazed = 0.0, priced = c;
     if (limit.exceeded(out.cost, s0 + b)) return overLimit(out, s0 + b);
   }
-  if (grazed > 0.0 && out.admissible) out.cost += grazed * rasterIntegrand(priced);
-  if (out.admissible && !pose_terms_.empty()) integratePoseTerms(arc, len, sign, s0, limit, out);
+  if (grazed > 0.0 && out.admissible)
+    out.cost += grazed * (limit.terrain ? rasterIntegrand(priced) : 1.0);
+  if (out.admissible && limit.terrain && !pose_terms_.empty())
+    integratePoseTerms(arc, len, sign, s0, limit, out);
 }
 
 void EdgeEvaluator::integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,
@@ -228,8 +231,15 @@ EdgeEvaluation EdgeEvaluator::evaluate(const Primitive& primitive) const {
 }
 
 EdgeEvaluation EdgeEvaluator::evaluate(const Primitive& primitive, double cost_limit) const {
+  return evaluate(primitive, CostLimit{cost_limit, primitive.length()});
+}
+
+EdgeEvaluation EdgeEvaluator::evaluateObstaclesOnly(const Primitive& primitive) const {
+  return evaluate(primitive, CostLimit{INFINITY, primitive.length(), false});
+}
+
+EdgeEvaluation EdgeEvaluator::evaluate(const Primitive& primitive, const CostLimit& limit) const {
   EdgeEvaluation out;
-  const CostLimit limit{cost_limit, primitive.length()};
   if (limit.exceeded(0.0, 0.0)) {
     overLimit(out, 0.0);
     out.length = limit.length, out.cost = INFINITY;

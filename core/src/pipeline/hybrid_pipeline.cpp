@@ -19,6 +19,7 @@ using Clock = SteadyClock;
 // Pieces of the committed path are at most this long, so that a map change re-prices little.
 constexpr double kPieceLength = 2.0;
 constexpr double kProgressSlack = 0.5;  // m the progress may run ahead of the vehicle's travel
+constexpr double kMinBacktrack = 0.5;   // m: a shorter trail is not worth backing up along
 // Sample spacing of a backtrack motion put in front of a re-seed.
 constexpr double kLeadInStep = 0.05;
 
@@ -172,9 +173,10 @@ std::vector<CellRegion> HybridPipeline::fuse(const std::vector<MapChange>& chang
   return distinctRegions(applyMapChanges(*p_, &r.timing_ms));
 }
 
-void HybridPipeline::commit(Path path) {
+void HybridPipeline::commit(Path path, std::size_t trail_until) {
   committed_ = std::move(path);
   progress_ = 0;
+  trail_until_ = trail_until;
   pieces_.clear();
   for (std::size_t from = 0; from + 1 < committed_.size();) {
     std::size_t to = from + 1;
@@ -189,6 +191,12 @@ void HybridPipeline::commit(Path path) {
   for (Piece& piece : pieces_) piece.committed_cost = piece.cost;
 }
 
+// The trail being retraced was driven moments ago: only obstacles can block it now.
+EdgeEvaluation HybridPipeline::evaluatePiece(const Piece& piece, const Primitive& motion) const {
+  return piece.to <= trail_until_ ? p_->evaluator->evaluateObstaclesOnly(motion)
+                                  : p_->evaluator->evaluate(motion);
+}
+
 void HybridPipeline::reprice(std::size_t first, std::size_t last) {
   const GridGeometry& g = p_->map->geometry();
   // The body reaches this far from the path (half its diagonal), plus a cell for rounding.
@@ -197,7 +205,7 @@ void HybridPipeline::reprice(std::size_t first, std::size_t last) {
       int(std::ceil(0.5 * std::hypot(ev.bodyLength(), ev.bodyWidth()) * g.inverseResolution())) + 1;
   for (std::size_t i = first; i < last; ++i) {
     Piece& piece = pieces_[i];
-    const EdgeEvaluation e = p_->evaluator->evaluate(piece.motion);
+    const EdgeEvaluation e = evaluatePiece(piece, piece.motion);
     piece.cost = e.admissible ? e.cost : INFINITY;
     piece.blocked = e.admissible ? "" : e.reason;
     CellRegion box;
@@ -226,7 +234,7 @@ void HybridPipeline::recheck(const std::vector<CellRegion>& changed) {
     if (!touched) continue;
     // The piece the vehicle is on is checked from the vehicle on.
     const std::size_t from = std::max(piece.from, progress_);
-    const EdgeEvaluation e = p_->evaluator->evaluate(primitiveAlong(committed_, from, piece.to));
+    const EdgeEvaluation e = evaluatePiece(piece, primitiveAlong(committed_, from, piece.to));
     piece.blocked = e.admissible ? "" : e.reason;
     if (!e.admissible)
       piece.cost = INFINITY;
@@ -274,7 +282,7 @@ std::string HybridPipeline::recheckLatticePath(const Path& path) const {
     std::size_t b = a + 1;
     while (b + 1 < path.size() && !onLatticeState(lattice, path[b].pose)) ++b;
     const EdgeEvaluation e = p_->evaluator->evaluate(primitiveAlong(path, a, b));
-    if (!e.admissible) return e.reason;
+    if (!e.admissible) return e.reason + " at s = " + std::to_string(path[a].s + e.at_s) + " m";
     a = b;
   }
   return "";
@@ -353,7 +361,8 @@ std::string HybridPipeline::tryRepair(const PlanBudget& budget, TickResult& r, b
                committed_.begin() + std::ptrdiff_t(k) + 1);
   append(spliced, repair.detour, 0);
   append(spliced, backbone_, repair.rejoin_index);
-  commit(std::move(spliced));
+  // What is left of a trail being retraced stays one, up to the splice.
+  commit(std::move(spliced), trail_until_ > progress_ ? std::min(trail_until_, k) - progress_ : 0);
   // A repairer may rejoin before a blockage it cannot get around inside its horizon; that is
   // no repair when the blockage lies within the lookahead.
   const std::string still = triggerAhead();
@@ -401,8 +410,12 @@ PlanResult HybridPipeline::callPlanner(const PlanRequest& request) {
 // planner starts from there. The committed path is the reverse motion, a cusp, the new seed.
 bool HybridPipeline::backtrack(const Pose2& vehicle, TickResult& r) {
   if (backtracks_ >= params_.max_backtracks || !(params_.backtrack_m > 0)) return false;
-  const std::optional<Primitive> back = trail_.backtrack(vehicle, params_.backtrack_m);
-  if (!back || !p_->evaluator->evaluate(*back).admissible) return false;
+  // Soon after a seed the trail is shorter than backtrack_m: the whole of it will do (the new
+  // belief often blocks the first metres of a seed planned on the prior).
+  const double distance = std::min(params_.backtrack_m, trail_.length());
+  if (distance < kMinBacktrack) return false;
+  const std::optional<Primitive> back = trail_.backtrack(vehicle, distance);
+  if (!back || !p_->evaluator->evaluateObstaclesOnly(*back).admissible) return false;
   const PlanResult plan = planFrom(primitiveEnd(*back), /*first=*/false);
   if (!plan.status.ok()) return false;
   ++backtracks_;
@@ -415,8 +428,12 @@ bool HybridPipeline::backtrack(const Pose2& vehicle, TickResult& r) {
 // search from just ahead of the vehicle, so that the first repair is already incremental.
 bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r, Path lead_in) {
   repair_spent_ms_ = -1.0;
-  if (backbone.size() < 2 || !recheckLatticePath(backbone).empty()) {
-    stop({PlanOutcome::no_path, "the backbone is not drivable (the edge evaluator rejects it)"}, r);
+  const std::string why =
+      backbone.size() < 2 ? "fewer than 2 samples" : recheckLatticePath(backbone);
+  if (!why.empty()) {
+    stop({PlanOutcome::no_path,
+          "the backbone is not drivable (the edge evaluator rejects it: " + why + ")"},
+         r);
     return false;
   }
   backbone_ = backbone;
@@ -426,11 +443,12 @@ bool HybridPipeline::adopt(Path backbone, const Pose2& vehicle, TickResult& r, P
     stop({PlanOutcome::plugin_failed, "the local repairer threw in setBackbone(): " + thrown()}, r);
     return false;
   }
+  const std::size_t trail_until = lead_in.empty() ? 0 : lead_in.size() - 1;
   if (!lead_in.empty()) {
     append(lead_in, backbone, 0);
     backbone = std::move(lead_in);
   }
-  commit(std::move(backbone));
+  commit(std::move(backbone), trail_until);
   progress_ = nearestSample(committed_, vehicle);  // anywhere along a path adopted whole
   last_vehicle_ = vehicle;
   r.path_changed = true;

@@ -279,6 +279,28 @@ TEST_F(EdgeEvaluatorTest, LethalTerrainAndSteepGroundAreRejected) {
 
 // evaluate(p, limit) is evaluate(p) for every edge cheaper than the limit, bit for bit, and an
 // over_limit rejection for every edge that costs more, at limits on both sides of J.
+// The driven trail's check: lethal terrain and a lethal attitude pass, an obstacle and the
+// map's edge do not, and J is the length.
+TEST_F(EdgeEvaluatorTest, TheObstaclesOnlyCheckIgnoresTheTerrainAndKeepsObstaclesAndTheEdge) {
+  auto& h = map_.floatLayer(layers::kElevation);
+  for (int iy = 0; iy < 200; ++iy)
+    for (int ix = 150; ix < 200; ++ix) h(ix, iy) = float(0.7 * (ix - 150) * 0.1);  // 35 deg
+  auto& occupancy = map_.addFloatLayer(layers::kOccupancy, 0.0f);
+  occupancy(110, 100) = 1.0f;  // a post at x = 1.05, y = 0.05
+  terms_.push_back({"slope", 1.0, 1.5, plugin("slope")});
+  terms_.push_back({"attitude", 1.0, 0.0, plugin("attitude")});
+  const auto& e = evaluator();
+  const Primitive up{{4.0, 3.0, 0.0}, "S", {{'S', 0.0, 3.0}}};
+  ASSERT_FALSE(e.evaluate(up).admissible);
+  const EdgeEvaluation trail = e.evaluateObstaclesOnly(up);
+  EXPECT_TRUE(trail.admissible) << trail.reason;
+  EXPECT_DOUBLE_EQ(trail.cost, 3.0);
+  const EdgeEvaluation post = e.evaluateObstaclesOnly({{0.0, 0.05, 0.0}, "S", {{'S', 0.0, 2.0}}});
+  EXPECT_FALSE(post.admissible);
+  EXPECT_EQ(post.check, "collision");
+  EXPECT_EQ(e.evaluateObstaclesOnly({{9.0, 3.0, 0.0}, "S", {{'S', 0.0, 2.0}}}).check, "map");
+}
+
 TEST_F(EdgeEvaluatorTest, ACostLimitChangesNothingBelowItAndStopsAboveIt) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> f(0.0, 1.0);

@@ -301,6 +301,48 @@ TEST(HybridPipeline, AVehicleInAPocketBacksUpAlongItsTrailAndReseedsFromThere) {
   EXPECT_GT(path.back().pose.x, 36.0);
 }
 
+// The belief turns the ground under the vehicle and ahead of it lethal 2.5 m after the seed
+// (a soil label seen, a slope mapped: here a ramp of gradient 2) while the start stays fine. No
+// repair and no plan leave from the vehicle; it backs out along the 2.5 m it drove (less than
+// backtrack_m), which was drivable moments ago and is checked for obstacles only, and
+// drives the lead-in without tripping over its terrain again.
+TEST(HybridPipeline, AVehicleOnGroundTurnedLethalBacksOutAlongItsShortTrail) {
+  World w(config());
+  HybridParams params = kParams;
+  params.backtrack_m = 6.0;  // more than the trail: all of it is taken
+  HybridPipeline h(w.p, params);
+  ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
+  const Path seed = h.committed();
+  Pose2 vehicle = seed.front().pose;
+  double t = 0;
+  for (double s = 0.1; s <= 2.5; s += 0.1) {
+    vehicle = at(seed, s).pose;
+    ASSERT_EQ(h.tick(t += 0.01, vehicle, {}).action, HybridAction::none);
+  }
+  const double x0 = vehicle.x - 0.4;
+  const MapChange ramp = w.fill(layers::kElevation, [&](double x, double y) {
+    return x > x0 && x < vehicle.x + 1.5 && std::abs(y - vehicle.y) < 0.8 ? float(2.0 * (x - x0))
+                                                                          : NAN;
+  });
+  const TickResult r = h.tick(t += 0.01, vehicle, {ramp});
+  ASSERT_EQ(r.action, HybridAction::reseeded) << r.status.message;
+  EXPECT_THAT(r.trigger, HasSubstr("backtrack"));
+  const Path& path = h.committed();
+  std::size_t cusp = 0;
+  while (cusp < path.size() && path[cusp].reverse) ++cusp;
+  ASSERT_GT(cusp, 0u);
+  ASSERT_LT(cusp, path.size());
+  EXPECT_NEAR(path[cusp].s, 2.5, 0.3);
+  const EdgeEvaluator& ev = *w.p.evaluator;
+  EXPECT_FALSE(ev.evaluate(primitiveAlong(path, 0, cusp)).admissible);  // the belief's verdict
+  EXPECT_TRUE(ev.evaluateObstaclesOnly(primitiveAlong(path, 0, cusp)).admissible);
+  expectDrivable(w.p, Path(path.begin() + std::ptrdiff_t(cusp), path.end()));
+  for (std::size_t i = 1; i < cusp; ++i) {
+    const TickResult back = h.tick(t += 0.01, path[i].pose, {});
+    ASSERT_EQ(back.action, HybridAction::none) << "sample " << i << ": " << back.status.message;
+  }
+}
+
 TEST(HybridPipeline, WithoutBacktrackingAVehicleInAPocketStops) {
   World w(config());
   HybridParams no_backtrack = kParams;

@@ -112,7 +112,11 @@ TEST_P(EveryPlanner, ReturnsARecheckedAdmissibleCurvatureFeasiblePath) {
   EXPECT_NEAR(recheck(r, *p.evaluator, *p.evaluator), r.cost, 1e-6 * r.cost);
   EXPECT_GE(r.cost, p.primitives->distance(kStart, kGoal) - 1e-9);  // J >= shortest path
   EXPECT_EQ(r.stats.at("terrain_admissible"), 1.0);
-  EXPECT_GT(r.stats.at("iterations"), 0.0);
+  // OMPL's own iteration count may be 0: PRM* reported 0 once, on a heavily loaded machine (it
+  // grows its roadmap in a thread of its own, whose progress the count is). Our termination
+  // condition is asked in any case.
+  EXPECT_GE(r.stats.at("iterations"), 0.0);
+  EXPECT_GT(r.stats.at("termination_polls"), 0.0);
   EXPECT_THAT(r.status.message, HasSubstr("OMPL"));
 }
 

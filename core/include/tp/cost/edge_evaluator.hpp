@@ -56,6 +56,11 @@ class EdgeEvaluator {
   // with `over_limit` (check "cost_limit"); every edge with J < cost_limit is priced exactly as
   // by evaluate(p), so the search takes the same decisions, only sooner.
   EdgeEvaluation evaluate(const Primitive& primitive, double cost_limit) const;
+  // Admissibility for ground the vehicle has just driven (its trail, retraced in reverse): on
+  // the map and clear of obstacles (the body, with the clearance) only. The terrain there was
+  // drivable a moment ago, whatever the belief now says of it (a soil label, a noisy slope);
+  // J is the length.
+  EdgeEvaluation evaluateObstaclesOnly(const Primitive& primitive) const;
   // Admissibility of one pose (reason filled when it is not).
   EdgeEvaluation checkPose(const Pose2& pose) const;
   // Call after CostModel::update with what it returned (obstacles feed the FCL octree).
@@ -86,13 +91,16 @@ class EdgeEvaluator {
   struct CostLimit {
     double limit = INFINITY;
     double length = 0.0;  // the whole primitive's
+    bool terrain = true;  // false: evaluateObstaclesOnly()
     bool exceeded(double cost_so_far, double s) const;
   };
+  EdgeEvaluation evaluate(const Primitive& primitive, const CostLimit& limit) const;
   void integrateSegment(const Pose2& start, const PrimitiveSegment& seg, double s0,
                         const CostLimit& limit, EdgeEvaluation& out) const;
   void integratePoseTerms(const ArcMotion& arc, double len, double sign, double s0,
                           const CostLimit& limit, EdgeEvaluation& out) const;
-  bool footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluation& out, double s) const;
+  bool footprintClear(const Pose2& p, CellIndex centre, EdgeEvaluation& out, double s,
+                      bool terrain = true) const;
   bool bodyTouches(const Pose2& p, CellIndex cell) const;
 
   const TerrainMap* map_;

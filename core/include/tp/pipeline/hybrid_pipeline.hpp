@@ -90,7 +90,9 @@ class HybridPipeline {
     std::string blocked;    // why it is not admissible now; empty when it is
   };
   std::vector<CellRegion> fuse(const std::vector<MapChange>& changes, TickResult& r);
-  void commit(Path path);
+  // `trail_until`: samples [0, trail_until] retrace the driven trail (a backtrack's lead-in).
+  void commit(Path path, std::size_t trail_until = 0);
+  EdgeEvaluation evaluatePiece(const Piece& piece, const Primitive& motion) const;
   void reprice(std::size_t first, std::size_t last);
   void recheck(const std::vector<CellRegion>& changed);
   std::string triggerAhead() const;
@@ -114,7 +116,8 @@ class HybridPipeline {
   Path backbone_, committed_;
   std::vector<Piece> pieces_;
   std::size_t progress_ = 0;
-  Pose2 last_vehicle_;  // where advance() last saw the vehicle
+  std::size_t trail_until_ = 0;  // committed samples [0, trail_until_] retrace the trail
+  Pose2 last_vehicle_;           // where advance() last saw the vehicle
   bool stopped_ = false;
   double repair_spent_ms_ = -1.0;  // >= 0 while a repair goes on over several ticks
   DrivenTrail trail_;
