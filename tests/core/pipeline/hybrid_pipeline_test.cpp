@@ -259,14 +259,22 @@ struct Pocket {
   Pose2 vehicle;
   TickResult result;
 };
-Pocket driveIntoAPocket(World& w, HybridPipeline& h) {
+
+// Ticks the vehicle along the committed path 10 cm a tick up to `metres` of it, expecting
+// nothing to happen; returns where it is. `t` is the clock, advanced 10 ms a tick.
+Pose2 driveAlongTheSeed(HybridPipeline& h, double metres, double& t) {
   const Path seed = h.committed();
   Pose2 vehicle = seed.front().pose;
-  double t = 0;
-  for (double s = 0.1; s <= 8.0; s += 0.1) {
+  for (double s = 0.1; s <= metres; s += 0.1) {
     vehicle = at(seed, s).pose;
-    EXPECT_EQ(h.tick(t += 0.01, vehicle, {}).action, HybridAction::none);
+    EXPECT_EQ(h.tick(t += 0.01, vehicle, {}).action, HybridAction::none) << "at s = " << s;
   }
+  return vehicle;
+}
+
+Pocket driveIntoAPocket(World& w, HybridPipeline& h) {
+  double t = 0;
+  const Pose2 vehicle = driveAlongTheSeed(h, 8.0, t);
   const Eigen::Vector2d o = vehicle.position();
   const Eigen::Vector2d f(std::cos(vehicle.yaw), std::sin(vehicle.yaw)), l(-f.y(), f.x());
   const MapChange walls = w.fill(layers::kOccupancy, [&](double x, double y) {
@@ -312,13 +320,8 @@ TEST(HybridPipeline, AVehicleOnGroundTurnedLethalBacksOutAlongItsShortTrail) {
   params.backtrack_m = 6.0;  // more than the trail: all of it is taken
   HybridPipeline h(w.p, params);
   ASSERT_EQ(h.start(kStart, kGoal).action, HybridAction::seeded);
-  const Path seed = h.committed();
-  Pose2 vehicle = seed.front().pose;
   double t = 0;
-  for (double s = 0.1; s <= 2.5; s += 0.1) {
-    vehicle = at(seed, s).pose;
-    ASSERT_EQ(h.tick(t += 0.01, vehicle, {}).action, HybridAction::none);
-  }
+  const Pose2 vehicle = driveAlongTheSeed(h, 2.5, t);
   const double x0 = vehicle.x - 0.4;
   const MapChange ramp = w.fill(layers::kElevation, [&](double x, double y) {
     return x > x0 && x < vehicle.x + 1.5 && std::abs(y - vehicle.y) < 0.8 ? float(2.0 * (x - x0))
