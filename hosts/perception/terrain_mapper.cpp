@@ -231,8 +231,7 @@ void TerrainMapper::writeElevation() {
   const FloatLayer& occupancy = belief_.floatLayer(layers::kOccupancy);
   const double threshold = params_.elevation_update_threshold_m;
   for (const CellIndex& c : elevation_cells_.cells()) {
-    const float value =
-        isOccupied(occupancy[c]) ? ground_.groundAround(c) : ground_.elevation(c);
+    const float value = isOccupied(occupancy[c]) ? ground_.groundAround(c) : ground_.elevation(c);
     float& written = elevation[c];
     if (std::isnan(value) ? std::isnan(written) : std::abs(double(value) - written) <= threshold)
       continue;
