@@ -17,6 +17,15 @@ Pose2 parsePoseOption(const std::string& text, const char* option) {
   if (!ok)
     throw InputError(std::string(option) + " '" + text +
                      "': expected X,Y,YAW as three finite numbers (m, m, rad), e.g. 1.5,-2,0.785");
+  const char* names[3] = {"X", "Y", "YAW"};
+  const char* units[3] = {"m", "m", "rad"};
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(v[i]) > kMaxPoseMagnitude) {
+      std::ostringstream what;
+      what << option << " '" << text << "': " << names[i] << " = " << v[i] << ' ' << units[i]
+           << " is out of range; allowed [-1e9, 1e9] " << units[i];
+      throw InputError(what.str());
+    }
   return {v[0], v[1], v[2]};
 }
 

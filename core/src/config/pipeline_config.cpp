@@ -17,10 +17,10 @@ const ParamSchema& topLevelSchema() {
       stringListParam("plugin_dirs", std::vector<std::string>{},
                       "extra plugin directories, searched after the defaults"),
       integerParam("seed", 1, 0, 9007199254740992.0, "seed of every random choice in the run"),
-      numberListParam("start", std::vector<double>{}, "m, m, rad", std::nullopt, std::nullopt,
-                      std::nullopt, "start pose [x, y, yaw]"),
-      numberListParam("goal", std::vector<double>{}, "m, m, rad", std::nullopt, std::nullopt,
-                      std::nullopt, "goal pose [x, y, yaw]"),
+      numberListParam("start", std::vector<double>{}, "m, m, rad", std::nullopt, -kMaxPoseMagnitude,
+                      kMaxPoseMagnitude, "start pose [x, y, yaw]"),
+      numberListParam("goal", std::vector<double>{}, "m, m, rad", std::nullopt, -kMaxPoseMagnitude,
+                      kMaxPoseMagnitude, "goal pose [x, y, yaw]"),
   };
   return s;
 }

@@ -47,6 +47,14 @@ TEST(SteerCommand, TextAndBadInput) {
                                     " --from 0,0 --to 3,4,1.57");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--from '0,0': expected X,Y,YAW"), std::string::npos) << bad.err;
+  // Finite but absurd: a Dubins straight of 1e300 m would print as inf.
+  const auto far = test::runCommand(std::string(TP_TPLAN) + " steer " + config("dubins.yaml") +
+                                    " --from 0,0,0 --to 1e300,1e300,1");
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_NE(far.err.find("--to '1e300,1e300,1': X = 1e+300 m is out of range; allowed [-1e9, "
+                         "1e9] m"),
+            std::string::npos)
+      << far.err;
   test::TempDir dir;
   const auto none =
       dir.write("c.yaml", "vehicle:\n  include: " + test::sourceDir() +

@@ -6,6 +6,11 @@
 
 namespace tp {
 
+// The largest |x|, |y| (m) and |yaw| (rad) a pose given as input may have: every map in any
+// projected CRS lies well inside, and beyond it the steering solvers' squared distances lose
+// their precision (a Dubins straight of 1e300 m is inf).
+inline constexpr double kMaxPoseMagnitude = 1e9;
+
 // A planar pose in the world frame (ENU, yaw counter-clockwise from +x, REP-103).
 struct Pose2 {
   double x = 0.0;
