@@ -36,10 +36,10 @@ void printText(const tp::soak::SoakReport& r) {
       "KiB per 1e5 ticks\n"
       "tick ms: mean %.4f, max %.1f; digest %s\n",
       r.ticks, r.sim_time_s, r.wall_s, r.goals_reached, r.seeds, r.repairs, r.reseeds, r.backtracks,
-      r.map_changes, r.rss_start_kib, r.warmup_ticks, r.rss_after_warmup_kib, r.rss_max_kib,
-      r.rss_end_kib, r.rssGrowthKib(), r.bound_kib, r.rss_slope_kib_per_1e5_ticks, r.rss_peak_kib,
-      r.heap_after_warmup_kib, r.heap_max_kib, r.heap_end_kib, r.heapGrowthKib(), r.heap_bound_kib,
-      r.heap_slope_kib_per_1e5_ticks, r.tick_ms_mean, r.tick_ms_max, r.digest.c_str());
+      r.map_changes, r.rss.start_kib, r.warmup_ticks, r.rss.after_warmup_kib, r.rss.max_kib,
+      r.rss.end_kib, r.rss.growth(), r.bound_kib, r.rss.slope_kib_per_1e5, r.rss_peak_kib,
+      r.heap.after_warmup_kib, r.heap.max_kib, r.heap.end_kib, r.heap.growth(), r.heap_bound_kib,
+      r.heap.slope_kib_per_1e5, r.tick_ms_mean, r.tick_ms_max, r.digest.c_str());
 }
 
 }  // namespace

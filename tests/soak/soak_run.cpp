@@ -307,18 +307,8 @@ class Patrol {
   }
 
   void finish() {
-    const auto m = memory_.resident(r_.warmup_ticks);
-    r_.rss_start_kib = m.start_kib;
-    r_.rss_after_warmup_kib = m.after_warmup_kib;
-    r_.rss_max_kib = m.max_kib;
-    r_.rss_end_kib = m.end_kib;
-    r_.rss_slope_kib_per_1e5_ticks = m.slope_kib_per_1e5;
-    const auto h = memory_.heap(r_.warmup_ticks);
-    r_.heap_start_kib = h.start_kib;
-    r_.heap_after_warmup_kib = h.after_warmup_kib;
-    r_.heap_max_kib = h.max_kib;
-    r_.heap_end_kib = h.end_kib;
-    r_.heap_slope_kib_per_1e5_ticks = h.slope_kib_per_1e5;
+    r_.rss = memory_.resident(r_.warmup_ticks);
+    r_.heap = memory_.heap(r_.warmup_ticks);
     r_.rss_samples = long(memory_.size());
     if (!o_.samples_csv.empty()) memory_.writeCsv(o_.samples_csv);
     r_.rss_peak_kib = peakResidentKib();
@@ -334,12 +324,12 @@ class Patrol {
                    " unexpected stops of the pipeline, the first " + r_.first_unexpected_stop;
     if (r_.failure.empty() && r_.collisions > 0)
       r_.failure = std::to_string(r_.collisions) + " collisions, the first " + r_.first_collision;
-    if (r_.failure.empty() && r_.rssGrowthKib() > r_.bound_kib)
-      r_.failure = "resident memory grew by " + std::to_string(r_.rssGrowthKib()) +
+    if (r_.failure.empty() && r_.rss.growth() > r_.bound_kib)
+      r_.failure = "resident memory grew by " + std::to_string(r_.rss.growth()) +
                    " KiB after the warm-up, beyond the bound of " + std::to_string(r_.bound_kib) +
                    " KiB";
-    if (r_.failure.empty() && r_.heapGrowthKib() > r_.heap_bound_kib)
-      r_.failure = "the heap in use grew by " + std::to_string(r_.heapGrowthKib()) +
+    if (r_.failure.empty() && r_.heap.growth() > r_.heap_bound_kib)
+      r_.failure = "the heap in use grew by " + std::to_string(r_.heap.growth()) +
                    " KiB after the warm-up, beyond the bound of " +
                    std::to_string(r_.heap_bound_kib) + " KiB";
   }
@@ -378,54 +368,58 @@ SoakReport runSoak(const SoakOptions& options) {
   return patrol->run();
 }
 
+namespace {
+// `prefix`_start_kib, _after_warmup_kib, _max_kib, _end_kib, _growth_kib, _slope_kib_per_1e5_ticks.
+void addFigures(nlohmann::ordered_json& j, const std::string& prefix,
+                const ResidentMemoryLog::Figures& f) {
+  j[prefix + "_start_kib"] = f.start_kib;
+  j[prefix + "_after_warmup_kib"] = f.after_warmup_kib;
+  j[prefix + "_max_kib"] = f.max_kib;
+  j[prefix + "_end_kib"] = f.end_kib;
+  j[prefix + "_growth_kib"] = f.growth();
+  j[prefix + "_slope_kib_per_1e5_ticks"] = f.slope_kib_per_1e5;
+}
+}  // namespace
+
 nlohmann::ordered_json toJson(const SoakReport& r) {
-  return {{"ok", r.failure.empty()},
-          {"failure", r.failure},
-          {"ticks", r.ticks},
-          {"sim_time_s", r.sim_time_s},
-          {"goals_reached", r.goals_reached},
-          {"seeds", r.seeds},
-          {"repairs", r.repairs},
-          {"reseeds", r.reseeds},
-          {"backtracks", r.backtracks},
-          {"repairing_ticks", r.repairing_ticks},
-          {"map_changes", r.map_changes},
-          {"blockers_added", r.blockers_added},
-          {"blockers_removed", r.blockers_removed},
-          {"placements_skipped", r.placements_skipped},
-          {"collisions", r.collisions},
-          {"cross_track_max_m", r.cross_track_max_m},
-          {"progress_mismatches", r.progress_mismatches},
-          {"progress_offset_max_m", r.progress_offset_max_m},
-          {"safe_stops", r.safe_stops},
-          {"unexpected_stops", r.unexpected_stops},
-          {"rss_start_kib", r.rss_start_kib},
-          {"rss_after_warmup_kib", r.rss_after_warmup_kib},
-          {"rss_max_kib", r.rss_max_kib},
-          {"rss_end_kib", r.rss_end_kib},
-          {"rss_growth_kib", r.rssGrowthKib()},
-          {"rss_slope_kib_per_1e5_ticks", r.rss_slope_kib_per_1e5_ticks},
-          {"rss_peak_kib", r.rss_peak_kib},
-          {"rss_samples", r.rss_samples},
-          {"warmup_ticks", r.warmup_ticks},
-          {"bound_kib", r.bound_kib},
-          {"asan", r.asan},
-          {"quarantine_allowance_kib", r.quarantine_allowance_kib},
-          {"heap_start_kib", r.heap_start_kib},
-          {"heap_after_warmup_kib", r.heap_after_warmup_kib},
-          {"heap_max_kib", r.heap_max_kib},
-          {"heap_end_kib", r.heap_end_kib},
-          {"heap_growth_kib", r.heapGrowthKib()},
-          {"heap_slope_kib_per_1e5_ticks", r.heap_slope_kib_per_1e5_ticks},
-          {"heap_bound_kib", r.heap_bound_kib},
-          {"wall_s", r.wall_s},
-          {"tick_ms_mean", r.tick_ms_mean},
-          {"tick_ms_max", r.tick_ms_max},
-          {"digest", r.digest},
-          {"first_collision", r.first_collision},
-          {"first_safe_stop", r.first_safe_stop},
-          {"first_unexpected_stop", r.first_unexpected_stop},
-          {"first_progress_mismatch", r.first_progress_mismatch}};
+  nlohmann::ordered_json j = {{"ok", r.failure.empty()},
+                              {"failure", r.failure},
+                              {"ticks", r.ticks},
+                              {"sim_time_s", r.sim_time_s},
+                              {"goals_reached", r.goals_reached},
+                              {"seeds", r.seeds},
+                              {"repairs", r.repairs},
+                              {"reseeds", r.reseeds},
+                              {"backtracks", r.backtracks},
+                              {"repairing_ticks", r.repairing_ticks},
+                              {"map_changes", r.map_changes},
+                              {"blockers_added", r.blockers_added},
+                              {"blockers_removed", r.blockers_removed},
+                              {"placements_skipped", r.placements_skipped},
+                              {"collisions", r.collisions},
+                              {"cross_track_max_m", r.cross_track_max_m},
+                              {"progress_mismatches", r.progress_mismatches},
+                              {"progress_offset_max_m", r.progress_offset_max_m},
+                              {"safe_stops", r.safe_stops},
+                              {"unexpected_stops", r.unexpected_stops}};
+  addFigures(j, "rss", r.rss);
+  j["rss_peak_kib"] = r.rss_peak_kib;
+  j["rss_samples"] = r.rss_samples;
+  j["warmup_ticks"] = r.warmup_ticks;
+  j["bound_kib"] = r.bound_kib;
+  j["asan"] = r.asan;
+  j["quarantine_allowance_kib"] = r.quarantine_allowance_kib;
+  addFigures(j, "heap", r.heap);
+  j["heap_bound_kib"] = r.heap_bound_kib;
+  j["wall_s"] = r.wall_s;
+  j["tick_ms_mean"] = r.tick_ms_mean;
+  j["tick_ms_max"] = r.tick_ms_max;
+  j["digest"] = r.digest;
+  j["first_collision"] = r.first_collision;
+  j["first_safe_stop"] = r.first_safe_stop;
+  j["first_unexpected_stop"] = r.first_unexpected_stop;
+  j["first_progress_mismatch"] = r.first_progress_mismatch;
+  return j;
 }
 
 }  // namespace tp::soak

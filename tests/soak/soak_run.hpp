@@ -6,6 +6,7 @@
 #include <string>
 
 #include "map_events.hpp"
+#include "resident_memory.hpp"
 
 namespace tp::soak {
 
@@ -39,12 +40,9 @@ struct SoakReport {
   long unexpected_stops = 0;     // any other stop of the pipeline
   long progress_mismatches = 0;  // episodes of the pipeline's progress > 0.5 m from the vehicle
   double progress_offset_max_m = 0;
-  double cross_track_max_m = 0;  // the follower's largest distance from the committed path
-  long rss_start_kib = 0, rss_after_warmup_kib = 0, rss_max_kib = 0, rss_end_kib = 0;
-  long rss_peak_kib = 0;  // getrusage: the whole process, assembly included
-  double rss_slope_kib_per_1e5_ticks = 0;
-  long heap_start_kib = 0, heap_after_warmup_kib = 0, heap_max_kib = 0, heap_end_kib = 0;
-  double heap_slope_kib_per_1e5_ticks = 0;
+  double cross_track_max_m = 0;          // the follower's largest distance from the committed path
+  ResidentMemoryLog::Figures rss, heap;  // resident memory and the heap in use
+  long rss_peak_kib = 0;                 // getrusage: the whole process, assembly included
   long warmup_ticks = 0, rss_samples = 0;
   long bound_kib = 0;       // on resident growth: the asked bound + the quarantine allowance
   long heap_bound_kib = 0;  // on heap growth: the asked bound
@@ -54,9 +52,6 @@ struct SoakReport {
   std::string digest;   // of the vehicle's poses: equal for equal seeds, bit for bit
   std::string failure;  // why the run ended early or broke a bound; empty when it passed
   std::string first_collision, first_safe_stop, first_unexpected_stop, first_progress_mismatch;
-
-  long rssGrowthKib() const { return rss_max_kib - rss_after_warmup_kib; }
-  long heapGrowthKib() const { return heap_max_kib - heap_after_warmup_kib; }
 };
 
 // Runs the soak; an unexpected stop of the pipeline, a collision, a stall (which ends the run)
