@@ -12,8 +12,10 @@ set -euo pipefail
 budget=${1:-25000}
 if [[ $budget =~ ^[0-9]+s$ ]]; then
   limit=(-max_total_time="${budget%s}")
+  fixed=0
 elif [[ $budget =~ ^[0-9]+$ ]]; then
   limit=(-runs="$budget" -seed=1)
+  fixed=1
 else
   echo "fuzz.sh: BUDGET is a number of inputs (25000) or of seconds (30s), not '$budget'" >&2
   exit 2
@@ -32,7 +34,7 @@ failed=()
 for name in config vehicle soil_table dem map_server native_map lattice sensor_log pcd; do
   artifacts=$build/fuzz-artifacts/$name
   work=$build/fuzz-work/$name  # what the fuzzer finds new; the seeds stay as made
-  [ "${limit[0]#-runs}" = "${limit[0]}" ] || rm -rf "$work"  # a fixed run starts from the seeds
+  [ "$fixed" = 0 ] || rm -rf "$work"  # a fixed run starts from the seeds alone
   mkdir -p "$artifacts" "$work" "$corpus/$name"
   echo "== $name: $budget"
   if ! "$build/bin/${name}_fuzzer" "${limit[@]}" -timeout=20 -rss_limit_mb=2560 \

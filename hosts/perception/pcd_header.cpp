@@ -4,7 +4,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
@@ -283,10 +282,10 @@ class HeaderParser {
     in.seekg(std::streamoff(h_.data_offset));
     std::string line;
     for (std::size_t n = 1; std::getline(in, line); ++n) {
+      if (line.empty()) continue;
       const auto first = std::find_if(line.begin(), line.end(), [](char c) {
         return !(c == ' ' || (c >= '\t' && c <= '\r'));  // what operator>> skips
       });
-      if (line.empty()) continue;
       if (first == line.end()) return;  // blanks only: PCL stops here
       if (*first == '#') continue;
       const std::string_view word(&*first, std::size_t(line.end() - first));

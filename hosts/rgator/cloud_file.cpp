@@ -76,9 +76,7 @@ CloudFile readCloudFile(const std::filesystem::path& file) {
   const pcl::PCLPointField& fy = coordinate(blob, "y", name);
   const pcl::PCLPointField& fz = coordinate(blob, "z", name);
   CloudFile out;
-  out.points_read = std::size_t(blob.width) * blob.height;
-  if (blob.data.size() < out.points_read * blob.point_step)
-    throw InputError(name + ": truncated PCD file (fewer bytes than its points need)");
+  out.points_read = std::size_t(blob.width) * blob.height;  // readPcdBlob: data holds them all
   out.cloud.reserve(out.points_read);
   for (std::size_t i = 0; i < out.points_read; ++i) {
     const std::uint8_t* p = blob.data.data() + i * blob.point_step;

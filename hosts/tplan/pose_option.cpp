@@ -17,6 +17,7 @@ Pose2 parsePoseOption(const std::string& text, const char* option) {
   if (!ok)
     throw InputError(std::string(option) + " '" + text +
                      "': expected X,Y,YAW as three finite numbers (m, m, rad), e.g. 1.5,-2,0.785");
+  static_assert(kMaxPoseMagnitude == 1e9, "the message below says [-1e9, 1e9]");
   const char* names[3] = {"X", "Y", "YAW"};
   const char* units[3] = {"m", "m", "rad"};
   for (int i = 0; i < 3; ++i)

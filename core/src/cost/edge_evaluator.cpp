@@ -162,10 +162,8 @@ void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment&
   // ~1e-11 m of it): which side it falls on is rounding (the same motion rebuilt from a path's
   // samples, or from an unwrapped yaw, differs by ~1e-15 m), so it is not checked, and is priced
   // with the next cell checked. The body moves less than kGrazeLength meanwhile.
-  double longest = 0.0;
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
-    longest = std::max(longest, cuts[i + 1] - cuts[i]);
-  const bool may_graze = longest >= kGrazeLength;  // then one sub-interval at least is checked
+  // With len >= kGrazeLength x (sub-intervals), the longest one is >= kGrazeLength: it is checked.
+  const bool may_graze = len >= kGrazeLength * double(cuts.size());
   double grazed = 0.0;
   CellIndex priced{-1 << 30, 0};
   CellIndex last_cell{-1 << 30, 0};
