@@ -76,15 +76,13 @@ struct ReplayOptions {
 // sequence of calls the simulator made, so the plans come out the same, bit for bit.
 class Replay {
  public:
+  Replay(const PipelineConfig& config, const PluginRegistry& registry, ReplayLog log);
+
   // Throws InputError for a log without a goal when the config has none, a prior the log
   // lacks (replay.prior: log), or a config the pipeline cannot be assembled from.
-  Replay(const PipelineConfig& config, const PluginRegistry& registry, ReplayLog log);
-  ~Replay();
-
   ReplayResult run(const ReplayOptions& options = {});
 
  private:
-  class Run;
   const PipelineConfig* config_;
   const PluginRegistry* registry_;
   ReplaySettings settings_;

@@ -45,6 +45,13 @@ struct ReplayLog {
 
   std::optional<std::filesystem::path> prior_file;  // a native map the log carries
   std::optional<Pose2> start, goal;
+  // Goals given during the run (a ROS goal topic), in stamp order: each replaces the goal at the
+  // first tick stamped at or after it, and the planner seeds to it from where the vehicle is.
+  struct StampedGoal {
+    double stamp_s = 0;
+    Pose2 goal;
+  };
+  std::vector<StampedGoal> later_goals;
   std::optional<double> start_s, end_s;  // the first and the last tick, log time
   // The simulator's loop rates a native log records, for a check against the replay's.
   std::optional<double> rate_hz, map_update_hz;

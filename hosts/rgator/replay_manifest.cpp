@@ -8,6 +8,7 @@
 
 #include "cloud_file.hpp"
 #include "csv_rows.hpp"
+#include "pose_interpolation.hpp"
 #include "tp/diagnostics.hpp"
 #include "tp/io/label_raster_io.hpp"
 
@@ -60,36 +61,6 @@ std::string text(const fs::path& file, const YAML::Node& n, const char* what) {
   return n.as<std::string>();
 }
 
-// x, y, z, roll, pitch, yaw -> the rigid motion (rotation Rz(yaw) Ry(pitch) Rx(roll), ENU).
-Eigen::Isometry3d isometry(double x, double y, double z, double roll, double pitch, double yaw) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(x, y, z);
-  t.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  return t;
-}
-
-double wrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
-
-// The vehicle's pose at `t`, linear between the two poses around it (angles the short way).
-std::optional<Eigen::Isometry3d> vehicleAt(const std::vector<perception::LoggedPose>& poses,
-                                           double t) {
-  if (poses.empty() || t < poses.front().stamp_s || t > poses.back().stamp_s) return std::nullopt;
-  const auto hi =
-      std::lower_bound(poses.begin(), poses.end(), t,
-                       [](const perception::LoggedPose& p, double s) { return p.stamp_s < s; });
-  const perception::LoggedPose& b = *hi;
-  const perception::LoggedPose& a = hi == poses.begin() ? b : *(hi - 1);
-  const double span = b.stamp_s - a.stamp_s;
-  const double w = span > 0 ? (t - a.stamp_s) / span : 1.0;
-  const auto mix = [w](double u, double v) { return u + w * (v - u); };
-  const auto mixAngle = [w](double u, double v) { return u + w * wrapAngle(v - u); };
-  return isometry(mix(a.x, b.x), mix(a.y, b.y), mix(a.z, b.z), mixAngle(a.roll, b.roll),
-                  mixAngle(a.pitch, b.pitch), mixAngle(a.yaw, b.yaw));
-}
-
 std::vector<perception::LoggedPose> readPoses(const fs::path& file) {
   std::vector<perception::LoggedPose> poses;
   perception::readCsv(file, kPosesHeader, [&](const perception::CsvRow& row) {
@@ -119,7 +90,7 @@ Eigen::Isometry3d extrinsicOf(const fs::path& file, const YAML::Node& n) {
       n["xyz"] ? numbers(file, n["xyz"], 3, "xyz") : std::vector<double>{0, 0, 0};
   const std::vector<double> rpy =
       n["rpy"] ? numbers(file, n["rpy"], 3, "rpy") : std::vector<double>{0, 0, 0};
-  return isometry(xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]);
+  return isometryFromXyzRpy(xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]);
 }
 
 CloudSpec cloudSpec(const fs::path& manifest, const YAML::Node& n,
@@ -135,7 +106,7 @@ CloudSpec cloudSpec(const fs::path& manifest, const YAML::Node& n,
   c.world_frame = frame == "world";
   if (n["pose"]) {
     const std::vector<double> p = numbers(manifest, n["pose"], 6, "pose");
-    c.sensor_to_world = isometry(p[0], p[1], p[2], p[3], p[4], p[5]);
+    c.sensor_to_world = isometryFromXyzRpy(p[0], p[1], p[2], p[3], p[4], p[5]);
   } else if (const auto v = vehicleAt(poses, c.t)) {
     c.sensor_to_world = *v * extrinsic;
   } else {
