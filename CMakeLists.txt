@@ -66,6 +66,7 @@ target_include_directories(tp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tp_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
 
 include(cmake/TerrainPlannerPlugin.cmake)
+include(cmake/Ros1.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)

@@ -94,6 +94,7 @@ bool ReplayRun::tick(long k) {
     goal_pending_ = jump_pending_ = deliver_owed_ = false;
     res_.ticks.push_back({t, pose_, stack_->hybrid().stopped(), toString(r.action)});
     status_ = r.status.message;
+    if (!stack_->hybrid().stopped()) failure_.clear();
   } else if (!tickPlanner(t)) {
     failure_ = "the pipeline stopped: " + status_;
     return false;

@@ -13,4 +13,10 @@ add_dependencies(tplan tp_build_info)
 target_include_directories(tplan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tplan PRIVATE tp_core tp_host_common tp_sim tp_soil_bekker_model CLI11::CLI11
                       tp_viewer tp_benchmark tp_rgator)
+if(TP_ROS_FOUND)  # tplan ros, tplan export-bag and `tplan replay BAG.bag`
+  target_sources(tplan PRIVATE ros/ros_command.cpp)
+  target_include_directories(tplan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(tplan PRIVATE TP_WITH_ROS)
+  target_link_libraries(tplan PRIVATE tp_ros1)
+endif()
 install(TARGETS tplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -31,5 +31,9 @@ Action addViewCommand(CLI::App& app);
 Action addExportHtmlCommand(CLI::App& app);
 Action addBenchCommand(CLI::App& app);
 Action addBenchMergeCommand(CLI::App& app);
+#ifdef TP_WITH_ROS
+Action addRosCommand(CLI::App& app);
+Action addExportBagCommand(CLI::App& app);
+#endif
 
 }  // namespace tp::cli

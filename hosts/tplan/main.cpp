@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
       {"export-html", addExportHtmlCommand(app)},
       {"bench", addBenchCommand(app)},
       {"bench-merge", addBenchMergeCommand(app)},
+#ifdef TP_WITH_ROS
+      {"ros", addRosCommand(app)},
+      {"export-bag", addExportBagCommand(app)},
+#endif
   };
   try {
     app.parse(argc, argv);

@@ -7,20 +7,35 @@
 #include "replay.hpp"
 #include "replay_manifest.hpp"
 #include "replay_output.hpp"
+#include "ros_params.hpp"
 #include "sim_settings.hpp"
+#ifdef TP_WITH_ROS
+#include "rosbag_log.hpp"
+#endif
 
 namespace tp::cli {
 
 namespace {
 
-// A directory is a native log (`tplan run --record`); a YAML file is a manifest.
-rgator::ReplayLog readLog(const std::filesystem::path& log) {
+// A directory is a native log (`tplan run --record`); a YAML file is a manifest; a .bag file a
+// ROS 1 bag of the config's ros: topics.
+rgator::ReplayLog readLog(const std::filesystem::path& log, const PipelineConfig& config) {
   if (std::filesystem::is_directory(log)) return rgator::readNativeLog(log);
   const std::string ext = log.extension().string();
   if (ext == ".yaml" || ext == ".yml") return rgator::readManifestLog(log);
+  if (ext == ".bag") {
+#ifdef TP_WITH_ROS
+    return ros1::readRosbag(log, rgator::RosParams::fromParams(config.hostSection("ros")));
+#else
+    (void)config;
+    throw InputError(log.string() +
+                     ": this tplan was built without ROS 1 (cmake -DTP_WITH_ROS=ON with the ROS "
+                     "packages of scripts/debian-packages.txt) and cannot read bags");
+#endif
+  }
   throw InputError(log.string() +
-                   ": not a log: give a log directory (tplan run --record) or a YAML manifest "
-                   "(hosts/rgator/README.md)");
+                   ": not a log: give a log directory (tplan run --record), a YAML manifest "
+                   "or a ROS 1 bag (.bag) (hosts/rgator/README.md)");
 }
 
 void checkReplayable(const PipelineConfig& c) {
@@ -56,7 +71,7 @@ Action addReplayCommand(CLI::App& app) {
     registry.addDefaultDirectories();
     const PipelineConfig config = loadConfig(o->config, registry);
     checkReplayable(config);
-    rgator::ReplayLog log = readLog(o->log);
+    rgator::ReplayLog log = readLog(o->log, config);
     std::optional<hosts::OutputDirectory> out;
     if (!o->out.empty()) out.emplace(o->out);  // refuses a bad --out before the work
     rgator::Replay replay(config, registry, log);

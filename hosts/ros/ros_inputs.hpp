@@ -1,0 +1,70 @@
+#pragma once
+
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include "replay_log.hpp"
+#include "ros_params.hpp"
+
+namespace tp::ros1 {
+
+using rgator::RosParams;
+
+using rgator::ReplayLog;
+
+// Turns ROS messages into the stamped inputs of a ReplayLog (hosts/rgator/README.md, "ROS"):
+// the rosbag reader and the live node both feed the replay through it, so that the same
+// messages make the same log. Stamps are the messages' header stamps.
+//
+// The log's load_cloud is bound to this object, which must therefore stay where it is while
+// the log is used (the node owns it; the bag reader keeps it alive in the loader).
+class RosInputs {
+ public:
+  RosInputs(const RosParams& params, std::string source);
+  RosInputs(const RosInputs&) = delete;
+  RosInputs& operator=(const RosInputs&) = delete;
+
+  // Each add returns why the message was refused (then it is not added), or "" when taken.
+  // Refused: non-finite numbers, a zero quaternion, odometry or clouds whose stamp does not
+  // increase (a replay reads inputs in stamp order).
+  std::string addOdometry(const nav_msgs::Odometry& msg);
+  std::string addCloud(const sensor_msgs::PointCloud2ConstPtr& msg);
+  std::string addSensorPose(const geometry_msgs::PoseStamped& msg);
+  // The first goal becomes the log's goal and fixes its start: its stamp, or the first pose's
+  // when later (a goal stamped 0 means "now": the last odometry's stamp); later ones become
+  // later_goals (stamp 0: now).
+  std::string addGoal(const geometry_msgs::PoseStamped& msg);
+
+  // A start before the first pose is moved to it (a goal that came before any odometry).
+  void settleStart();
+
+  ReplayLog& log() { return log_; }
+  const ReplayLog& log() const { return log_; }
+  std::optional<double> lastOdometryStamp() const;
+  std::optional<double> lastCloudStamp() const;
+  std::optional<double> lastSensorPoseStamp() const { return last_sensor_pose_s_; }
+  std::size_t cloudsHeld() const;  // messages not yet loaded by the replay
+
+ private:
+  rgator::CloudLoad loadCloud(std::size_t i);
+  std::string name(const char* topic_kind, std::size_t index, double stamp_s) const;
+
+  RosParams params_;
+  Eigen::Isometry3d extrinsic_;
+  ReplayLog log_;
+  std::vector<sensor_msgs::PointCloud2ConstPtr> clouds_;  // released once loaded
+  // Sensor poses by stamp (ns), in arrival order: the k-th cloud at a stamp takes the k-th pose
+  // at it (a sensor head turned on the spot sends several clouds with one stamp).
+  std::map<std::int64_t, std::deque<Eigen::Isometry3d>> sensor_poses_;
+  std::optional<double> last_sensor_pose_s_;
+  std::size_t odometry_count_ = 0, goal_count_ = 0;
+};
+
+}  // namespace tp::ros1
