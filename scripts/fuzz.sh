@@ -31,7 +31,10 @@ cmake --build "$build" --target tp_fuzzers -j2
 corpus=$build/fuzz-corpus
 bash "$root/tests/fuzz/make_corpus.sh" "$build" "$corpus"
 failed=()
-for name in config vehicle soil_table dem map_server native_map lattice sensor_log pcd; do
+names=(config vehicle soil_table dem map_server native_map lattice sensor_log pcd)
+# The rosbag reader's fuzzer exists when the ROS 1 component is built (cmake/Ros1.cmake).
+[ -x "$build/bin/rosbag_fuzzer" ] && names+=(rosbag)
+for name in "${names[@]}"; do
   artifacts=$build/fuzz-artifacts/$name
   work=$build/fuzz-work/$name  # what the fuzzer finds new; the seeds stay as made
   [ "$fixed" = 0 ] || rm -rf "$work"  # a fixed run starts from the seeds alone

@@ -60,6 +60,16 @@ endforeach()
 
 # The RGator host's replay (hosts/rgator); tp_sim records the logs its key test replays.
 tp_add_test_binary(tp_rgator_tests hosts/rgator tp_rgator tp_sim)
+# The ROS 1 side (hosts/ros), when built. Its tests include ROS headers, which C++20 cannot
+# compile (hosts/ros/CMakeLists.txt): C++17, like the library; the simulator fixture is C++20.
+if(TP_ROS_FOUND)
+  tp_add_test_binary(tp_ros_tests hosts/ros tp_ros1 tp_sim)
+  target_sources(tp_ros_tests PRIVATE hosts/rgator/replay_fixtures.cpp)
+  target_include_directories(tp_ros_tests PRIVATE hosts/rgator)
+  file(GLOB TP_ROS_TEST_SOURCES CONFIGURE_DEPENDS hosts/ros/*.cpp)
+  list(REMOVE_ITEM TP_ROS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hosts/ros/sim_log_fixture.cpp)
+  set_source_files_properties(${TP_ROS_TEST_SOURCES} PROPERTIES COMPILE_OPTIONS -std=c++17)
+endif()
 add_subdirectory(soak)  # issue 11's soak: tp_soak, Soak.ShortRun (tests/soak/README.md)
 
 # Installs the project into a temporary prefix and builds examples/ against it.

@@ -20,7 +20,7 @@ void requireMaster() {
 
 bool runRosNode(const PipelineConfig& config, const PluginRegistry& registry,
                 const std::string& node_name, const std::atomic<bool>& stop,
-                const RosRunDone& done) {
+                double idle_exit_s, const RosRunDone& done) {
   ros::init(ros::M_string{}, node_name, ros::init_options::NoSigintHandler);
   requireMaster();
   bool ran = false;
@@ -28,7 +28,7 @@ bool runRosNode(const PipelineConfig& config, const PluginRegistry& registry,
     RosNode node(config, registry);
     std::cerr << "tplan ros: node " << ros::this_node::getName() << " on "
               << ros::master::getURI() << "\n";
-    if (const std::optional<rgator::ReplayResult> r = node.spin(stop)) {
+    if (const std::optional<rgator::ReplayResult> r = node.spin(stop, idle_exit_s)) {
       done(*r, node.log());
       ran = true;
     }

@@ -81,7 +81,6 @@ std::string RosInputs::addGoal(const geometry_msgs::PoseStamped& msg) {
   return refusedBy([&] {
     const Pose2 goal = planarPose(msg.pose, where);
     double stamp = msg.header.stamp.toSec();
-    if (stamp == 0 && !log_.poses.empty()) stamp = log_.poses.back().stamp_s;
     ++goal_count_;
     if (!log_.goal) {
       log_.goal = goal;

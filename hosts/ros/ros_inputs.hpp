@@ -38,8 +38,8 @@ class RosInputs {
   std::string addCloud(const sensor_msgs::PointCloud2ConstPtr& msg);
   std::string addSensorPose(const geometry_msgs::PoseStamped& msg);
   // The first goal becomes the log's goal and fixes its start: its stamp, or the first pose's
-  // when later (a goal stamped 0 means "now": the last odometry's stamp); later ones become
-  // later_goals (stamp 0: now).
+  // when later (settleStart). Later ones become later_goals, each at its stamp or the one
+  // before's when earlier: an unstamped goal (stamp 0) counts from the next tick.
   std::string addGoal(const geometry_msgs::PoseStamped& msg);
 
   // A start before the first pose is moved to it (a goal that came before any odometry).

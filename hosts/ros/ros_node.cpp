@@ -45,19 +45,23 @@ void RosNode::refused(const std::string& why) {
 }
 
 void RosNode::onCloud(const sensor_msgs::PointCloud2ConstPtr& msg) {
+  heard();
   refused(inputs_.addCloud(msg));
   clouds_stalled_ = false;
 }
 
 void RosNode::onOdometry(const nav_msgs::OdometryConstPtr& msg) {
+  heard();
   refused(inputs_.addOdometry(*msg));
 }
 
 void RosNode::onGoal(const geometry_msgs::PoseStampedConstPtr& msg) {
+  heard();
   refused(inputs_.addGoal(*msg));
 }
 
 void RosNode::onSensorPose(const geometry_msgs::PoseStampedConstPtr& msg) {
+  heard();
   refused(inputs_.addSensorPose(*msg));
 }
 
@@ -142,13 +146,18 @@ void RosNode::reportEvents() {
   }
 }
 
-std::optional<rgator::ReplayResult> RosNode::spin(const std::atomic<bool>& stop) {
+std::optional<rgator::ReplayResult> RosNode::spin(const std::atomic<bool>& stop,
+                                                  double idle_exit_s) {
   const auto wall0 = SteadyClock::now();
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  heard();
   while (!stop && ros::ok()) {
     queue->callAvailable(ros::WallDuration(0.002));
     if (!run_) tryStart();
     if (run_) tickCovered();
+    if (idle_exit_s > 0 && !waiting_since_ &&
+        (ros::WallTime::now() - last_message_).toSec() > idle_exit_s)
+      break;
   }
   if (!run_) return std::nullopt;
   rgator::ReplayResult r = run_->finish(msSince(wall0) / 1e3);

@@ -29,10 +29,11 @@ class RosNode {
   RosNode(const PipelineConfig& config, const PluginRegistry& registry);
   ~RosNode();
 
-  // Runs until `stop` is set or ROS shuts down; then ends the run. The result is that of a
-  // replay (outcome "completed" unless the planner stopped for good); none when no goal and
-  // pose ever came.
-  std::optional<rgator::ReplayResult> spin(const std::atomic<bool>& stop);
+  // Runs until `stop` is set, ROS shuts down, or (idle_exit_s > 0) no message came for
+  // idle_exit_s of wall time and no tick waits for clouds; then ends the run. The result is that
+  // of a replay (outcome "completed" unless the planner stopped); none when no goal and pose
+  // ever came.
+  std::optional<rgator::ReplayResult> spin(const std::atomic<bool>& stop, double idle_exit_s = 0);
   const rgator::ReplayLog& log() const { return inputs_.log(); }
 
  private:
@@ -41,6 +42,7 @@ class RosNode {
   void onGoal(const geometry_msgs::PoseStampedConstPtr& msg);
   void onSensorPose(const geometry_msgs::PoseStampedConstPtr& msg);
   void refused(const std::string& why);
+  void heard() { last_message_ = ros::WallTime::now(); }
   bool covered(double t);
   void tryStart();
   void tickCovered();
@@ -65,6 +67,7 @@ class RosNode {
   std::optional<ros::WallTime> waiting_since_;
   bool clouds_stalled_ = false;
   std::vector<rgator::ReplayEvent> refusals_;
+  ros::WallTime last_message_;
 };
 
 }  // namespace tp::ros1

@@ -53,7 +53,7 @@ open(sys.argv[2], "w").write("\n".join(head + lines[data + 1:data + 41]) + "\n")
 PY
 fi
 
-for f in map_server native_map sensor_log pcd; do
+for f in map_server native_map sensor_log pcd rosbag; do
   if [ -x "$build/bin/${f}_fuzzer" ]; then
     TP_FUZZ_SEED_OUT="$out/$f" "$build/bin/${f}_fuzzer" >/dev/null 2>&1
   fi

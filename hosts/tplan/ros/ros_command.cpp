@@ -27,6 +27,7 @@ Action addRosCommand(CLI::App& app) {
       "ros", "Run the config's pipeline as a ROS 1 node on live clouds, odometry and goals");
   struct Options {
     std::string config, out, name = "tplan";
+    double idle_exit_s = 0;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--config", o->config, "Pipeline config (YAML) with a ros: section")
@@ -35,6 +36,10 @@ Action addRosCommand(CLI::App& app) {
                   "On shutdown, write the run's summary.json, plans.json, ticks.csv and figures "
                   "into this directory");
   cmd->add_option("--name", o->name, "ROS node name")->capture_default_str();
+  cmd->add_option("--idle-exit", o->idle_exit_s,
+                  "Stop after this many seconds without a message (0: run until SIGINT/SIGTERM), "
+                  "e.g. at the end of a played bag")
+      ->check(CLI::Range(0.0, 1e6));
   return [o] {
     PluginRegistry registry;
     registry.addDefaultDirectories();
@@ -49,7 +54,7 @@ Action addRosCommand(CLI::App& app) {
     std::signal(SIGTERM, onSignal);
     std::string outcome;
     const bool ran = ros1::runRosNode(
-        config, registry, o->name, g_stop,
+        config, registry, o->name, g_stop, o->idle_exit_s,
         [&](const rgator::ReplayResult& r, const rgator::ReplayLog& log) {
           if (out) {
             rgator::writeReplayOutputs(r, log, build::kGitCommit, out->staging());

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "ros_params.hpp"
 #include "sim_settings.hpp"
 
 namespace tp::rgator::test {
@@ -20,6 +21,7 @@ Loaded::Loaded(const std::string& text) {
   registry.addDirectory(tp::test::pluginDir());
   std::vector<ConfigSection> sections = sim::simSections();
   sections.push_back(replaySection());
+  sections.push_back(rosSection());
   config = loadPipelineConfig(dir.write("replay.yaml", text), registry, sections);
 }
 

@@ -19,7 +19,7 @@ namespace tp::rgator::test {
 // `flat`: a level world (amplitude 0), on which a ring of points at z = 0 is the truth.
 std::string worldConfig(const std::string& extra = "", bool flat = false);
 
-// A config loaded as `tplan replay` loads it: the simulator's sections and replay:.
+// A config loaded as `tplan replay` loads it: the simulator's sections, replay: and ros:.
 struct Loaded {
   tp::test::TempDir dir;
   PluginRegistry registry;

@@ -1,0 +1,176 @@
+// The ROS 1 node end to end, over a live master of its own on loopback: a bag played to
+// `tplan ros` commits the very plans `tplan replay` makes of the same bag, and the sensor
+// faults a bag carries over the wire are the replay's events.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <rosbag/bag.h>
+#include <sstream>
+
+#include "point_cloud2_scan.hpp"
+#include "ros_messages.hpp"
+#include "ros_process.hpp"
+#include "rosbag_log.hpp"
+#include "sim_log_fixture.hpp"
+#include "test_support.hpp"
+
+namespace tp::ros1 {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kTplan = TP_TPLAN;
+// Queues deep enough for a whole test bag: the node keeps every message, whatever the pace.
+const std::string kKeepAll = "cloud_queue: 100000, odom_queue: 1000000";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json readJson(const fs::path& p) { return json::parse(slurp(p)); }
+
+// What the planner decided, plan by plan: when, what, why, how much it searched, every pose.
+// (repair_ms is wall time and differs from run to run.)
+void expectSamePlans(const json& got, const json& want) {
+  ASSERT_EQ(got.size(), want.size());
+  ASSERT_FALSE(want.empty());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    SCOPED_TRACE("plan " + std::to_string(i));
+    for (const char* key : {"t", "action", "trigger", "expansions"})
+      EXPECT_EQ(got[i].value(key, json()), want[i].value(key, json())) << key;
+    EXPECT_TRUE(got[i].value("path", json()) == want[i].value("path", json()))
+        << "the paths differ (" << got[i].value("path", json()).size() << " and "
+        << want[i].value("path", json()).size() << " samples)";
+  }
+}
+
+// The node's run on `bag` played at `rate` x real time over a private master: its --out
+// directory, once it went idle and exited 0.
+fs::path runNodeOnBag(const tp::test::TempDir& dir, const fs::path& config, const fs::path& bag,
+                      const std::string& rate) {
+  test::PrivateRosMaster master(dir / "ros");
+  EXPECT_TRUE(master.up()) << slurp(dir / "ros" / "master.err");
+  const fs::path out = dir / "node";
+  test::ChildProcess node({kTplan, "ros", "--config", config.string(), "--out", out.string(),
+                           "--idle-exit", "3"},
+                          dir / "node.out", dir / "node.err");
+  test::ChildProcess play({"rosbag", "play", "--wait-for-subscribers", "-q", "-r", rate,
+                           "--queue=100000", bag.string()},
+                          dir / "play.out", dir / "play.err");
+  EXPECT_EQ(play.wait(240), 0) << slurp(dir / "play.err");
+  EXPECT_EQ(node.wait(240), 0) << slurp(dir / "node.err");
+  return out;
+}
+
+TEST(RosNode, ABagPlayedOverALiveMasterCommitsThePlansOfItsReplay) {
+  rgator::test::Loaded l(test::boulderScenario());
+  test::recordBoulderRun(l, l.dir / "log");
+  rgator::RosParams exact;
+  exact.sensor_pose_topic = "/tplan/sensor_pose";
+  writeBagFromLog(l.dir / "log", l.dir / "run.bag", exact);
+  const fs::path config = l.dir.write(
+      "ros.yaml", test::withPriorAndRos(test::boulderScenario(), l.dir / "log" / "prior.tpmap",
+                                        "sensor_pose_topic: /tplan/sensor_pose, cloud_wait_s: 10, " +
+                                            kKeepAll));
+  const tp::test::CommandResult replay =
+      tp::test::runCommand(kTplan + " replay " + (l.dir / "run.bag").string() + " --config " +
+                           config.string() + " --out " + (l.dir / "replay").string());
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+
+  const fs::path node = runNodeOnBag(l.dir, config, l.dir / "run.bag", "3");
+  ASSERT_TRUE(fs::exists(node / "plans.json")) << slurp(l.dir / "node.err");
+  const json want = readJson(l.dir / "replay" / "plans.json");
+  expectSamePlans(readJson(node / "plans.json"), want);
+  EXPECT_GE(want.size(), 2u);  // a seed and at least one repair or re-seed
+  const json a = readJson(node / "summary.json"), b = readJson(l.dir / "replay" / "summary.json");
+  EXPECT_EQ(a["outcome"], "completed");
+  EXPECT_EQ(a["clouds"]["integrated"], b["clouds"]["integrated"]);
+  EXPECT_EQ(a["repairs"], b["repairs"]);
+}
+
+// A drive along +x on the flat world with the faults of issue 9 in its clouds: NaN points at
+// 1 s, a cloud whose data is cut short at 2 s, no cloud from 3 s to 6 s, an empty one at 6.5 s.
+void writeFaultyBag(const fs::path& path) {
+  rosbag::Bag b;
+  b.open(path.string(), rosbag::bagmode::Write);
+  const pcl::PointCloud<pcl::PointXYZ> ring = rgator::test::groundRing(0.5, 6.0);
+  const auto at = [](double t) { return ros::Time(1.0 + t); };
+  for (int k = 0; k <= 800; ++k) {
+    const double t = 0.01 * k;
+    if (k % 10 == 0 && !(t > 2.95 && t < 6.05)) {
+      pcl::PointCloud<pcl::PointXYZ> c = ring;
+      if (k == 100)
+        for (int i = 0; i < 5; ++i) c[i].z = std::numeric_limits<float>::quiet_NaN();
+      if (k == 650) c.clear();
+      sensor_msgs::PointCloud2 m = pointCloud2From(c);
+      if (k == 200) m.data.resize(m.data.size() - 5);
+      m.header.stamp.fromSec(t);
+      b.write("/points", at(t), m);
+    }
+    nav_msgs::Odometry o;
+    o.header.stamp.fromSec(t);
+    o.pose.pose = poseMsg(Pose2{3.0 + 0.5 * t, 8.0, 0.0});
+    b.write("/odom", at(t), o);
+    if (k == 0) {
+      geometry_msgs::PoseStamped g;
+      g.pose = poseMsg(Pose2{26.0, 8.0, 0.0});
+      b.write("/goal", at(t), g);
+    }
+  }
+}
+
+std::vector<std::string> eventsOf(const json& summary) {
+  std::vector<std::string> out;
+  for (const json& e : summary.at("events"))
+    out.push_back(std::to_string(e.at("t").get<double>()) + " " + e.at("kind").get<std::string>());
+  return out;
+}
+
+TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
+  tp::test::TempDir dir;
+  const fs::path config = dir.write("ros.yaml", rgator::test::worldConfig(
+      "ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0], cloud_wait_s: 10, " + kKeepAll + "}\n", true));
+  writeFaultyBag(dir / "faults.bag");
+  const tp::test::CommandResult replay =
+      tp::test::runCommand(kTplan + " replay " + (dir / "faults.bag").string() + " --config " +
+                           config.string() + " --out " + (dir / "replay").string());
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  const json want = readJson(dir / "replay" / "summary.json");
+  std::vector<std::string> kinds;
+  for (const json& e : want.at("events")) kinds.push_back(e.at("kind"));
+  EXPECT_EQ(kinds, (std::vector<std::string>{"non_finite_points", "bad_cloud", "stale_clouds",
+                                              "clouds_resumed", "empty_cloud"}));
+
+  const fs::path node = runNodeOnBag(dir, config, dir / "faults.bag", "4");
+  ASSERT_TRUE(fs::exists(node / "summary.json")) << slurp(dir / "node.err");
+  const json got = readJson(node / "summary.json");
+  EXPECT_EQ(eventsOf(got), eventsOf(want));
+  for (const char* k : {"delivered", "integrated", "bad", "empty", "points", "non_finite_dropped"})
+    EXPECT_EQ(got["clouds"][k], want["clouds"][k]) << k;
+  EXPECT_EQ(got["clouds"]["bad"], 1);
+  EXPECT_EQ(got["clouds"]["empty"], 1);
+  EXPECT_EQ(got["clouds"]["non_finite_dropped"], 5);
+  expectSamePlans(readJson(node / "plans.json"), readJson(dir / "replay" / "plans.json"));
+  // The stale spell is one stop the node commanded, in ticks.csv as in the replay's.
+  EXPECT_EQ(slurp(node / "ticks.csv").size(), slurp(dir / "replay" / "ticks.csv").size());
+}
+
+TEST(RosNode, WithoutAMasterItSaysWhereItLookedAndExits2) {
+  tp::test::TempDir d;
+  const fs::path config = d.write("c.yaml", rgator::test::worldConfig("", true));
+  const std::string uri = "http://127.0.0.1:" + std::to_string(test::freeTcpPort());
+  const tp::test::CommandResult r = tp::test::runCommand(
+      "ROS_MASTER_URI=" + uri + " ROS_HOME=" + d.path().string() + " " + kTplan +
+      " ros --config " + config.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no ROS master at " + uri), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace tp::ros1

@@ -1,0 +1,45 @@
+#include "sim_log_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "simulation.hpp"
+#include "test_support.hpp"
+#include "tp/io/map_source.hpp"
+
+namespace tp::ros1::test {
+
+std::string boulderScenario() {
+  return tp::test::smallJackalScenario("0.3", "{oracle: false, initial_scans: 4}") +
+         "prior: {obstacle_fraction: 0.0}\nlidar: {max_range_m: 8}\n"
+         "mapping: {max_range_m: 8, clearing_range_m: 8}\n";
+}
+
+void recordBoulderRun(const rgator::test::Loaded& l, const std::filesystem::path& log_dir) {
+  TerrainMap truth = buildMap(l.config.map, l.config.seed);
+  FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
+  FloatLayer& height = truth.addFloatLayer(layers::kObstacleHeight, 0.0f);
+  const GridGeometry& g = truth.geometry();
+  for (int iy = 0; iy < g.ny(); ++iy)
+    for (int ix = 0; ix < g.nx(); ++ix)
+      if ((g.cellCenter({ix, iy}) - Eigen::Vector2d(16.0, 8.0)).norm() <= 0.8) {
+        occ(ix, iy) = 1.0f;
+        height(ix, iy) = 1.2f;
+      }
+  const sim::Simulation sim(l.config, l.registry, truth);
+  sim::RunOptions options;
+  options.record_dir = log_dir;
+  const sim::RunResult live = sim.run(*l.config.start, *l.config.goal, 3, options);
+  ASSERT_EQ(live.outcome, sim::Outcome::success) << live.reason;
+  ASSERT_GE(live.repairs + live.reseeds, 1);
+}
+
+std::string withPriorAndRos(const std::string& scenario, const std::filesystem::path& prior,
+                            const std::string& ros) {
+  const std::string map = "map: {type: native, file: " + prior.string() + "}\n";
+  return std::regex_replace(scenario, std::regex("map: \\{type: synthetic[^\n]*\n"), map) +
+         "ros: {" + ros + "}\n";
+}
+
+}  // namespace tp::ros1::test
