@@ -19,10 +19,10 @@ struct RosParams {
   // geometry_msgs/PoseStamped: the sensor-to-world pose at a cloud's stamp; "" (default): the
   // odometry interpolated at the stamp times sensor_extrinsic.
   std::string sensor_pose_topic;
-  std::string path_topic = "/tplan/path";                  // nav_msgs/Path, published
-  std::string costmap_topic = "/tplan/costmap";            // nav_msgs/OccupancyGrid, published
-  std::string profile_topic = "/tplan/tick_profile";       // std_msgs/String (JSON), published
-  std::string frame_id = "map";                            // of what is published
+  std::string path_topic = "/tplan/path";                    // nav_msgs/Path, published
+  std::string costmap_topic = "/tplan/costmap";              // nav_msgs/OccupancyGrid, published
+  std::string profile_topic = "/tplan/tick_profile";         // std_msgs/String (JSON), published
+  std::string frame_id = "map";                              // of what is published
   std::array<double, 6> sensor_extrinsic{0, 0, 0, 0, 0, 0};  // x y z [m] roll pitch yaw [rad]
   double costmap_hz = 1.0;  // OccupancyGrid publications per second of log time
   // How long (wall) the node waits for the clouds stamped up to a tick before it ticks without

@@ -23,8 +23,8 @@ Field fieldOf(const sensor_msgs::PointCloud2& msg, const char* name, const std::
     if (f.name != name) continue;
     if (f.datatype != sensor_msgs::PointField::FLOAT32 &&
         f.datatype != sensor_msgs::PointField::FLOAT64)
-      throw InputError(where + ": field " + name + " has datatype " +
-                       std::to_string(f.datatype) + "; FLOAT32 (7) or FLOAT64 (8) is read");
+      throw InputError(where + ": field " + name + " has datatype " + std::to_string(f.datatype) +
+                       "; FLOAT32 (7) or FLOAT64 (8) is read");
     if (f.count != 1)
       throw InputError(where + ": field " + name + " has count " + std::to_string(f.count) +
                        "; 1 is read");
@@ -53,8 +53,8 @@ void checkLayout(const sensor_msgs::PointCloud2& msg, const std::string& where) 
   if (msg.is_bigendian) throw InputError(where + ": a big-endian cloud is not read");
   const std::uint64_t points = std::uint64_t(msg.width) * msg.height;
   if (points > kMaxPoints)
-    throw InputError(where + ": " + std::to_string(msg.width) + " x " +
-                     std::to_string(msg.height) + " points; at most 10^8 are read");
+    throw InputError(where + ": " + std::to_string(msg.width) + " x " + std::to_string(msg.height) +
+                     " points; at most 10^8 are read");
   if (points == 0) return;
   if (std::uint64_t(msg.width) * msg.point_step > msg.row_step)
     throw InputError(where + ": width " + std::to_string(msg.width) + " x point_step " +

@@ -19,15 +19,15 @@ void requireMaster() {
 }  // namespace
 
 bool runRosNode(const PipelineConfig& config, const PluginRegistry& registry,
-                const std::string& node_name, const std::atomic<bool>& stop,
-                double idle_exit_s, const RosRunDone& done) {
+                const std::string& node_name, const std::atomic<bool>& stop, double idle_exit_s,
+                const RosRunDone& done) {
   ros::init(ros::M_string{}, node_name, ros::init_options::NoSigintHandler);
   requireMaster();
   bool ran = false;
   {
     RosNode node(config, registry);
-    std::cerr << "tplan ros: node " << ros::this_node::getName() << " on "
-              << ros::master::getURI() << "\n";
+    std::cerr << "tplan ros: node " << ros::this_node::getName() << " on " << ros::master::getURI()
+              << "\n";
     if (const std::optional<rgator::ReplayResult> r = node.spin(stop, idle_exit_s)) {
       done(*r, node.log());
       ran = true;

@@ -60,8 +60,8 @@ std::string RosInputs::addCloud(const sensor_msgs::PointCloud2ConstPtr& msg) {
   const std::string where = name(params_.cloud_topic.c_str(), log_.clouds.size(), stamp);
   return refusedBy([&] {
     if (!log_.clouds.empty() && stamp < log_.clouds.back().stamp_s)
-      throw InputError(where + ": older than the last cloud (" +
-                       num(log_.clouds.back().stamp_s) + " s): dropped");
+      throw InputError(where + ": older than the last cloud (" + num(log_.clouds.back().stamp_s) +
+                       " s): dropped");
     log_.clouds.push_back({stamp, where});
     clouds_.push_back(msg);
   });
@@ -129,10 +129,10 @@ rgator::CloudLoad RosInputs::loadCloud(std::size_t i) {
   } else if (const auto v = rgator::vehicleAt(log_.poses, at.stamp_s)) {
     c.scan.sensor_to_world = *v * extrinsic_;
   } else {
-    throw InputError(at.name + ": no pose: no " +
-                     (params_.sensor_pose_topic.empty() ? std::string()
-                                                        : params_.sensor_pose_topic + " or ") +
-                     params_.odom_topic + " message covers its stamp");
+    throw InputError(
+        at.name + ": no pose: no " +
+        (params_.sensor_pose_topic.empty() ? std::string() : params_.sensor_pose_topic + " or ") +
+        params_.odom_topic + " message covers its stamp");
   }
   return c;
 }

@@ -2,11 +2,11 @@
 
 #include <string>
 
-#include <Eigen/Geometry>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
+#include <Eigen/Geometry>
 
 #include "sensor_log.hpp"
 #include "tp/geometry/pose.hpp"

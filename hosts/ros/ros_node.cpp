@@ -1,9 +1,9 @@
 #include "ros_node.hpp"
 
-#include <iostream>
-#include <nlohmann/json.hpp>
 #include <ros/callback_queue.h>
 #include <std_msgs/String.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "ros_messages.hpp"
 #include "tp/plan/stopwatch.hpp"
@@ -22,8 +22,8 @@ RosNode::RosNode(const PipelineConfig& config, const PluginRegistry& registry)
       params_(RosParams::fromParams(config.hostSection("ros"))),
       inputs_(params_, "ros:" + ros::this_node::getName()) {
   const auto hints = ros::TransportHints().tcpNoDelay();
-  clouds_sub_ = nh_.subscribe(params_.cloud_topic, params_.cloud_queue, &RosNode::onCloud, this,
-                              hints);
+  clouds_sub_ =
+      nh_.subscribe(params_.cloud_topic, params_.cloud_queue, &RosNode::onCloud, this, hints);
   odom_sub_ =
       nh_.subscribe(params_.odom_topic, params_.odom_queue, &RosNode::onOdometry, this, hints);
   goal_sub_ = nh_.subscribe(params_.goal_topic, 10, &RosNode::onGoal, this, hints);
@@ -121,8 +121,8 @@ void RosNode::publishAfterTick(double t) {
   }
   if (stop != stop_published_) {
     // An empty path stops a follower; the committed path again when the stop ends.
-    path_pub_.publish(pathMsg(stop ? Path{} : run_->stack().hybrid().committed(),
-                              params_.frame_id, t));
+    path_pub_.publish(
+        pathMsg(stop ? Path{} : run_->stack().hybrid().committed(), params_.frame_id, t));
     stop_published_ = stop;
   }
   nlohmann::json profile{{"t", t}, {"action", p.ticks.empty() ? "seeded" : p.ticks.back().action}};

@@ -2,15 +2,16 @@
 
 #include <unistd.h>
 
-#include <limits>
-#include <memory>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <limits>
+#include <memory>
 
 #include "point_cloud2_scan.hpp"
-#include "ros_inputs.hpp"
 #include "pose_interpolation.hpp"
+#include "ros_inputs.hpp"
 #include "ros_messages.hpp"
+#include "rosbag_gate.hpp"
 #include "tp/diagnostics.hpp"
 
 namespace tp::ros1 {
@@ -65,6 +66,7 @@ ros::Time bagTime(double stamp_s) {
 
 rgator::ReplayLog readRosbag(const fs::path& bag, const RosParams& params) {
   auto inputs = std::make_shared<RosInputs>(params, bag.string());
+  checkBagStructure(bag);  // librosbag trusts every length it reads
   try {
     rosbag::Bag b;
     b.open(bag.string(), rosbag::bagmode::Read);

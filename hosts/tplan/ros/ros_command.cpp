@@ -30,8 +30,7 @@ Action addRosCommand(CLI::App& app) {
     double idle_exit_s = 0;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("--config", o->config, "Pipeline config (YAML) with a ros: section")
-      ->required();
+  cmd->add_option("--config", o->config, "Pipeline config (YAML) with a ros: section")->required();
   cmd->add_option("--out", o->out,
                   "On shutdown, write the run's summary.json, plans.json, ticks.csv and figures "
                   "into this directory");

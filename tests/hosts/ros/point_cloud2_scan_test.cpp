@@ -59,7 +59,7 @@ TEST(PointCloud2Scan, DropsAndCountsPointsWithANonFiniteCoordinate) {
   sensor_msgs::PointCloud2 m = paddedDoubleCloud();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  std::memcpy(m.data.data() + 0 * 28 + 12, &nan, 8);         // point 0: y
+  std::memcpy(m.data.data() + 0 * 28 + 12, &nan, 8);               // point 0: y
   std::memcpy(m.data.data() + m.row_step + 2 * 28 + 20, &inf, 8);  // point 5: z
   const rgator::CloudLoad c = cloudFromPointCloud2(m, "/points #1");
   EXPECT_EQ(c.scan.cloud.size(), 4u);

@@ -58,8 +58,9 @@ TEST(RosMessages, AnUnnormalisedQuaternionIsNormalisedAZeroOneRefused) {
     planarPose(p, "/goal #3 (stamp 2 s)");
     ADD_FAILURE() << "a zero quaternion was taken";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/goal #3 (stamp 2 s): the orientation quaternion is zero"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("/goal #3 (stamp 2 s): the orientation quaternion is zero"),
+        std::string::npos)
         << e.what();
   }
 }
@@ -100,9 +101,9 @@ TEST(RosMessages, TheCostGridScalesCTotalMarksLethalAndUnknownCells) {
   TerrainMap map(GridGeometry({-2.0, 5.0}, 0.25, 4, 3));
   FloatLayer& c = map.addFloatLayer(layers::kCTotal, 0.0f);
   FloatLayer& lethal = map.addFloatLayer(kLethalLayer, 0.0f);
-  c(1, 0) = 1.0f;    // half of c_high 2
-  c(2, 0) = 1.99f;   // just below it
-  c(3, 0) = 2.0f;    // at c_high: lethal by the fusion rule
+  c(1, 0) = 1.0f;   // half of c_high 2
+  c(2, 0) = 1.99f;  // just below it
+  c(3, 0) = 2.0f;   // at c_high: lethal by the fusion rule
   c(0, 1) = std::numeric_limits<float>::quiet_NaN();
   c(1, 2) = 0.1f;
   lethal(1, 2) = 1.0f;  // a term's lethal test
@@ -114,8 +115,8 @@ TEST(RosMessages, TheCostGridScalesCTotalMarksLethalAndUnknownCells) {
   EXPECT_DOUBLE_EQ(g.info.origin.position.y, 5.0);
   ASSERT_EQ(g.data.size(), 12u);
   EXPECT_EQ(g.data[0], 0);
-  EXPECT_EQ(g.data[1], 49);   // floor(99 * 0.5)
-  EXPECT_EQ(g.data[2], 98);   // floor(99 * 0.995)
+  EXPECT_EQ(g.data[1], 49);  // floor(99 * 0.5)
+  EXPECT_EQ(g.data[2], 98);  // floor(99 * 0.995)
   EXPECT_EQ(g.data[3], 100);
   EXPECT_EQ(g.data[4], -1);   // (0, 1): row 1 starts at 4
   EXPECT_EQ(g.data[9], 100);  // (1, 2)

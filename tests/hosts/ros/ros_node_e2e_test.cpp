@@ -3,10 +3,10 @@
 // faults a bag carries over the wire are the replay's events.
 #include <gtest/gtest.h>
 
+#include <rosbag/bag.h>
 #include <csignal>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <rosbag/bag.h>
 #include <sstream>
 
 #include "point_cloud2_scan.hpp"
@@ -57,9 +57,9 @@ fs::path runNodeOnBag(const tp::test::TempDir& dir, const fs::path& config, cons
   test::PrivateRosMaster master(dir / "ros");
   EXPECT_TRUE(master.up()) << slurp(dir / "ros" / "master.err");
   const fs::path out = dir / "node";
-  test::ChildProcess node({kTplan, "ros", "--config", config.string(), "--out", out.string(),
-                           "--idle-exit", "3"},
-                          dir / "node.out", dir / "node.err");
+  test::ChildProcess node(
+      {kTplan, "ros", "--config", config.string(), "--out", out.string(), "--idle-exit", "3"},
+      dir / "node.out", dir / "node.err");
   test::ChildProcess play({"rosbag", "play", "--wait-for-subscribers", "-q", "-r", rate,
                            "--queue=100000", bag.string()},
                           dir / "play.out", dir / "play.err");
@@ -75,9 +75,9 @@ TEST(RosNode, ABagPlayedOverALiveMasterCommitsThePlansOfItsReplay) {
   exact.sensor_pose_topic = "/tplan/sensor_pose";
   writeBagFromLog(l.dir / "log", l.dir / "run.bag", exact);
   const fs::path config = l.dir.write(
-      "ros.yaml", test::withPriorAndRos(test::boulderScenario(), l.dir / "log" / "prior.tpmap",
-                                        "sensor_pose_topic: /tplan/sensor_pose, cloud_wait_s: 10, " +
-                                            kKeepAll));
+      "ros.yaml", test::withPriorAndRos(
+                      test::boulderScenario(), l.dir / "log" / "prior.tpmap",
+                      "sensor_pose_topic: /tplan/sensor_pose, cloud_wait_s: 10, " + kKeepAll));
   const tp::test::CommandResult replay =
       tp::test::runCommand(kTplan + " replay " + (l.dir / "run.bag").string() + " --config " +
                            config.string() + " --out " + (l.dir / "replay").string());
@@ -134,8 +134,11 @@ std::vector<std::string> eventsOf(const json& summary) {
 
 TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
   tp::test::TempDir dir;
-  const fs::path config = dir.write("ros.yaml", rgator::test::worldConfig(
-      "ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0], cloud_wait_s: 10, " + kKeepAll + "}\n", true));
+  const fs::path config = dir.write(
+      "ros.yaml",
+      rgator::test::worldConfig(
+          "ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0], cloud_wait_s: 10, " + kKeepAll + "}\n",
+          true));
   writeFaultyBag(dir / "faults.bag");
   const tp::test::CommandResult replay =
       tp::test::runCommand(kTplan + " replay " + (dir / "faults.bag").string() + " --config " +
@@ -145,7 +148,7 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
   std::vector<std::string> kinds;
   for (const json& e : want.at("events")) kinds.push_back(e.at("kind"));
   EXPECT_EQ(kinds, (std::vector<std::string>{"non_finite_points", "bad_cloud", "stale_clouds",
-                                              "clouds_resumed", "empty_cloud"}));
+                                             "clouds_resumed", "empty_cloud"}));
 
   const fs::path node = runNodeOnBag(dir, config, dir / "faults.bag", "4");
   ASSERT_TRUE(fs::exists(node / "summary.json")) << slurp(dir / "node.err");
@@ -165,9 +168,9 @@ TEST(RosNode, WithoutAMasterItSaysWhereItLookedAndExits2) {
   tp::test::TempDir d;
   const fs::path config = d.write("c.yaml", rgator::test::worldConfig("", true));
   const std::string uri = "http://127.0.0.1:" + std::to_string(test::freeTcpPort());
-  const tp::test::CommandResult r = tp::test::runCommand(
-      "ROS_MASTER_URI=" + uri + " ROS_HOME=" + d.path().string() + " " + kTplan +
-      " ros --config " + config.string());
+  const tp::test::CommandResult r =
+      tp::test::runCommand("ROS_MASTER_URI=" + uri + " ROS_HOME=" + d.path().string() + " " +
+                           kTplan + " ros --config " + config.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no ROS master at " + uri), std::string::npos) << r.err;
 }

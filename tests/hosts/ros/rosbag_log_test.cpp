@@ -3,10 +3,10 @@
 // reader cannot use is one InputError naming the bag.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
+#include <fstream>
 
 #include "replay_log.hpp"
 #include "rosbag_log.hpp"
@@ -117,10 +117,10 @@ TEST_F(ExportedBag, ATruncatedOrForeignFileIsNotAReadableBag) {
     in.read(bytes.data(), std::streamsize(bytes.size()));
     std::ofstream(cut, std::ios::binary) << bytes;
   }
-  expectBagError(cut, exactPoses(), "not a readable ROS bag");
+  expectBagError(cut, exactPoses(), "not a well-formed rosbag 2.0 file");
   expectBagError(d.write("text.bag", "#ROSBAG V1.2\nthis is no bag\n"), exactPoses(),
-                 "not a readable ROS bag");
-  expectBagError(d / "missing.bag", exactPoses(), "not a readable ROS bag");
+                 "does not start with '#ROSBAG V2.0'");
+  expectBagError(d / "missing.bag", exactPoses(), "cannot read");
 }
 
 TEST(RosbagLog, ATopicOfAnotherTypeIsNamedWithBothTypes) {
@@ -152,6 +152,46 @@ TEST(RosbagLog, OdometryThatGoesBackInTimeIsRefusedWithItsIndexAndStamp) {
     }
   }
   expectBagError(path, rgator::RosParams{}, "/odom #2 (stamp 1.05 s): the stamp does not increase");
+}
+
+// The rosbag fuzzer's finding: a connection record whose header length says ~4 GB; librosbag
+// allocated it. The gate refuses it before librosbag reads a byte.
+TEST(RosbagLog, TheFuzzersFindingsAreRefusedBeforeLibrosbagReadsThem) {
+  const fs::path dir = fs::path(tp::test::sourceDir()) / "tests" / "fuzz" / "regressions";
+  int seen = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().rfind("rosbag_", 0) != 0) continue;
+    SCOPED_TRACE(e.path().string());
+    expectBagError(e.path(), exactPoses(), "not a well-formed rosbag 2.0 file");
+    ++seen;
+  }
+  EXPECT_GE(seen, 1);
+}
+
+// A compressed chunk that says it unpacks to 1 GiB: refused by its size, not allocated.
+TEST(RosbagLog, AChunkThatUnpacksToMoreThan256MiBIsRefused) {
+  tp::test::TempDir d;
+  const fs::path path = d / "big.bag";
+  {
+    rosbag::Bag b;
+    b.open(path.string(), rosbag::bagmode::Write);
+    b.setCompression(rosbag::compression::BZ2);
+    nav_msgs::Odometry o;
+    o.pose.pose.orientation.w = 1;
+    b.write("/odom", ros::Time(1.0), o);
+  }
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // The chunk header's size field: "size=" then 4 little-endian bytes.
+  const std::size_t at = bytes.find("size=");
+  ASSERT_NE(at, std::string::npos);
+  const std::uint32_t huge = 1u << 30;
+  bytes.replace(at + 5, 4, reinterpret_cast<const char*>(&huge), 4);
+  std::ofstream(path, std::ios::binary) << bytes;
+  expectBagError(path, exactPoses(), "unpacks to 1073741824 bytes (at most 256 MiB)");
 }
 
 }  // namespace
