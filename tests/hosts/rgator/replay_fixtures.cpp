@@ -8,6 +8,8 @@
 
 #include "ros_params.hpp"
 #include "sim_settings.hpp"
+#include "tp/io/map_source.hpp"
+#include "tp/io/synthetic_terrain.hpp"
 
 namespace tp::rgator::test {
 
@@ -71,6 +73,20 @@ ManifestLog writeDrivingLog(const fs::path& dir, double duration,
   log.manifest = dir / "manifest.yaml";
   std::ofstream(log.manifest) << yaml;
   return log;
+}
+
+TerrainMap truthWithBoulder(const PipelineConfig& config) {
+  TerrainMap truth = buildMap(config.map, config.seed);
+  FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
+  FloatLayer& height = truth.addFloatLayer(layers::kObstacleHeight, 0.0f);
+  const GridGeometry& g = truth.geometry();
+  for (int iy = 0; iy < g.ny(); ++iy)
+    for (int ix = 0; ix < g.nx(); ++ix)
+      if ((g.cellCenter({ix, iy}) - Eigen::Vector2d(16.0, 8.0)).norm() <= 0.8) {
+        occ(ix, iy) = 1.0f;
+        height(ix, iy) = 1.2f;
+      }
+  return truth;
 }
 
 }  // namespace tp::rgator::test

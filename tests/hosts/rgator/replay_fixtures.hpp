@@ -42,6 +42,10 @@ ManifestLog writeDrivingLog(const std::filesystem::path& dir, double duration,
                             const std::vector<double>& cloud_stamps, double speed = 0.5,
                             double x0 = 3.0, double y0 = 8.0, const std::string& extra_yaml = "");
 
+// The config's map as the true world with a boulder the prior does not show: 0.8 m around
+// (16, 8), 1.2 m tall, on the small scenario's straight line beyond a LiDAR's 8 m at the start.
+TerrainMap truthWithBoulder(const PipelineConfig& config);
+
 // Stamps from `from` to `to` (inclusive) every `step`.
 std::vector<double> stamps(double from, double to, double step);
 

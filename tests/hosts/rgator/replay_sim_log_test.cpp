@@ -53,16 +53,7 @@ TEST(ReplayOfASimulatorLog, ReproducesTheLiveRunsRepairsAndPathsBitForBit) {
                      "soil_labels: [loam, grass, gravel], soil_fractions: [0.4, 0.3, 0.3]") +
                  "prior: {obstacle_fraction: 0.0}\nlidar: {max_range_m: 8}\n"
                  "mapping: {max_range_m: 8, clearing_range_m: 8}\n");
-  TerrainMap truth = buildMap(l.config.map, l.config.seed);
-  FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
-  FloatLayer& height = truth.addFloatLayer(layers::kObstacleHeight, 0.0f);
-  const GridGeometry& g = truth.geometry();
-  for (int iy = 0; iy < g.ny(); ++iy)
-    for (int ix = 0; ix < g.nx(); ++ix)
-      if ((g.cellCenter({ix, iy}) - Eigen::Vector2d(16.0, 8.0)).norm() <= 0.8) {
-        occ(ix, iy) = 1.0f;
-        height(ix, iy) = 1.2f;
-      }
+  const TerrainMap truth = test::truthWithBoulder(l.config);
   const sim::Simulation sim(l.config, l.registry, truth);
   sim::RunOptions options;
   options.record_dir = l.dir / "log";

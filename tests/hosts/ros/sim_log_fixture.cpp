@@ -6,7 +6,6 @@
 
 #include "simulation.hpp"
 #include "test_support.hpp"
-#include "tp/io/map_source.hpp"
 
 namespace tp::ros1::test {
 
@@ -17,16 +16,7 @@ std::string boulderScenario() {
 }
 
 void recordBoulderRun(const rgator::test::Loaded& l, const std::filesystem::path& log_dir) {
-  TerrainMap truth = buildMap(l.config.map, l.config.seed);
-  FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
-  FloatLayer& height = truth.addFloatLayer(layers::kObstacleHeight, 0.0f);
-  const GridGeometry& g = truth.geometry();
-  for (int iy = 0; iy < g.ny(); ++iy)
-    for (int ix = 0; ix < g.nx(); ++ix)
-      if ((g.cellCenter({ix, iy}) - Eigen::Vector2d(16.0, 8.0)).norm() <= 0.8) {
-        occ(ix, iy) = 1.0f;
-        height(ix, iy) = 1.2f;
-      }
+  const TerrainMap truth = rgator::test::truthWithBoulder(l.config);
   const sim::Simulation sim(l.config, l.registry, truth);
   sim::RunOptions options;
   options.record_dir = log_dir;
