@@ -16,10 +16,14 @@ if [ "${1:-}" != "--no-sanitize" ]; then
   "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTP_SANITIZE=ON \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DTP_BUILD_BENCH=OFF
   # The 100 m default-scenario trial runs in the Release pass only: under the sanitizers it
-  # takes ~7 minutes, and every part it drives is tested under them on its own.
+  # takes ~7 minutes, and every part it drives is tested under them on its own. So do the ROS
+  # tests that first drive the simulator over the boulder world (~45 s a test process under
+  # ASan): the node, the bag reader and the export run under the sanitizers in
+  # RosNode.SensorFaults..., RosbagLog.* and the rosbag fuzzer.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:fast_unwind_on_malloc=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
-    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure -E '^DefaultScenario\.'
+    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure \
+    -E '^(DefaultScenario\.|ExportedBag\.|RosNode\.ABagPlayedOverALiveMaster)'
   # Every fuzzer for a fixed, seeded number of inputs in a clang 14 tree of its own
   # (tests/fuzz/README.md): the same inputs on every run, so a finding reproduces by hand.
   "$root/scripts/fuzz.sh" "${TP_FUZZ_RUNS:-25000}"

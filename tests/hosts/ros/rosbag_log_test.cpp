@@ -26,6 +26,17 @@ rgator::RosParams exactPoses() {
   return p;
 }
 
+void expectBagError(const fs::path& bag, const rgator::RosParams& p, const std::string& words) {
+  try {
+    readRosbag(bag, p);
+    ADD_FAILURE() << "read; expected: " << words;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(bag.string()), std::string::npos) << what;
+    EXPECT_NE(what.find(words), std::string::npos) << what;
+  }
+}
+
 class ExportedBag : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -97,26 +108,26 @@ TEST_F(ExportedBag, WithoutTheSensorPoseTopicCloudsTakeTheOdometryTimesTheExtrin
   EXPECT_NEAR((sensor.head<2>() - Eigen::Vector2d(before->x, before->y)).norm(), 0.1, 0.06);
 }
 
-void expectBagError(const fs::path& bag, const rgator::RosParams& p, const std::string& words) {
-  try {
-    readRosbag(bag, p);
-    ADD_FAILURE() << "read; expected: " << words;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(bag.string()), std::string::npos) << what;
-    EXPECT_NE(what.find(words), std::string::npos) << what;
-  }
-}
-
-TEST_F(ExportedBag, ATruncatedOrForeignFileIsNotAReadableBag) {
+TEST(RosbagLog, ATruncatedOrForeignFileIsNotAReadableBag) {
   tp::test::TempDir d;
-  const fs::path cut = d / "cut.bag";
+  const fs::path whole = d / "whole.bag", cut = d / "cut.bag";
   {
-    std::ifstream in(bag(), std::ios::binary);
+    rosbag::Bag b;
+    b.open(whole.string(), rosbag::bagmode::Write);
+    for (int k = 0; k < 200; ++k) {
+      nav_msgs::Odometry o;
+      o.header.stamp.fromSec(0.01 * k);
+      o.pose.pose.orientation.w = 1;
+      b.write("/odom", ros::Time(1.0 + 0.01 * k), o);
+    }
+  }
+  {
+    std::ifstream in(whole, std::ios::binary);
     std::string bytes(4096, '\0');
     in.read(bytes.data(), std::streamsize(bytes.size()));
     std::ofstream(cut, std::ios::binary) << bytes;
   }
+  EXPECT_EQ(readRosbag(whole, rgator::RosParams{}).poses.size(), 200u);
   expectBagError(cut, exactPoses(), "not a well-formed rosbag 2.0 file");
   expectBagError(d.write("text.bag", "#ROSBAG V1.2\nthis is no bag\n"), exactPoses(),
                  "does not start with '#ROSBAG V2.0'");
