@@ -3,11 +3,20 @@
 // faults a bag carries over the wire are the replay's events.
 #include <gtest/gtest.h>
 
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
 #include <rosbag/bag.h>
+#include <std_msgs/String.h>
+#include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "point_cloud2_scan.hpp"
 #include "ros_messages.hpp"
@@ -50,12 +59,63 @@ void expectSamePlans(const json& got, const json& want) {
   }
 }
 
+// What the node published, as a subscriber in this process saw it.
+struct Published {
+  std::mutex m;
+  std::vector<std::size_t> path_sizes;  // poses of every Path, in order
+  std::optional<nav_msgs::OccupancyGrid> grid;
+  std::vector<std::string> profiles;
+};
+
+// Listens to the node's three published topics while it exists (roscpp in this process, on
+// the private master's ROS_MASTER_URI).
+class Listener {
+ public:
+  explicit Listener(Published& p) {
+    ros::init(ros::M_string{}, "tp_test_listener",
+              ros::init_options::NoSigintHandler | ros::init_options::AnonymousName);
+    nh_ = std::make_unique<ros::NodeHandle>();
+    subs_.push_back(
+        nh_->subscribe<nav_msgs::Path>("/tplan/path", 1000, [&p](const nav_msgs::PathConstPtr& m) {
+          const std::lock_guard<std::mutex> lock(p.m);
+          p.path_sizes.push_back(m->poses.size());
+        }));
+    subs_.push_back(nh_->subscribe<nav_msgs::OccupancyGrid>(
+        "/tplan/costmap", 10, [&p](const nav_msgs::OccupancyGridConstPtr& m) {
+          const std::lock_guard<std::mutex> lock(p.m);
+          p.grid = *m;
+        }));
+    subs_.push_back(nh_->subscribe<std_msgs::String>("/tplan/tick_profile", 100000,
+                                                     [&p](const std_msgs::StringConstPtr& m) {
+                                                       const std::lock_guard<std::mutex> lock(p.m);
+                                                       p.profiles.push_back(m->data);
+                                                     }));
+    // After ros::init: a spinner holds a NodeHandle.
+    spinner_ = std::make_unique<ros::AsyncSpinner>(1);
+    spinner_->start();
+  }
+  ~Listener() {
+    spinner_->stop();
+    subs_.clear();
+    nh_.reset();
+    ros::shutdown();
+  }
+
+ private:
+  std::unique_ptr<ros::NodeHandle> nh_;
+  std::vector<ros::Subscriber> subs_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
+};
+
 // The node's run on `bag` played at `rate` x real time over a private master: its --out
-// directory, once it went idle and exited 0.
+// directory, once it went idle and exited 0. With `published`, a listener records what the
+// node published meanwhile.
 fs::path runNodeOnBag(const tp::test::TempDir& dir, const fs::path& config, const fs::path& bag,
-                      const std::string& rate) {
+                      const std::string& rate, Published* published = nullptr) {
   test::PrivateRosMaster master(dir / "ros");
   EXPECT_TRUE(master.up()) << slurp(dir / "ros" / "master.err");
+  std::optional<Listener> listener;
+  if (published) listener.emplace(*published);
   const fs::path out = dir / "node";
   test::ChildProcess node(
       {kTplan, "ros", "--config", config.string(), "--out", out.string(), "--idle-exit", "3"},
@@ -65,6 +125,7 @@ fs::path runNodeOnBag(const tp::test::TempDir& dir, const fs::path& config, cons
                           dir / "play.out", dir / "play.err");
   EXPECT_EQ(play.wait(240), 0) << slurp(dir / "play.err");
   EXPECT_EQ(node.wait(240), 0) << slurp(dir / "node.err");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last messages in flight
   return out;
 }
 
@@ -150,7 +211,8 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
   EXPECT_EQ(kinds, (std::vector<std::string>{"non_finite_points", "bad_cloud", "stale_clouds",
                                              "clouds_resumed", "empty_cloud"}));
 
-  const fs::path node = runNodeOnBag(dir, config, dir / "faults.bag", "4");
+  Published published;
+  const fs::path node = runNodeOnBag(dir, config, dir / "faults.bag", "4", &published);
   ASSERT_TRUE(fs::exists(node / "summary.json")) << slurp(dir / "node.err");
   const json got = readJson(node / "summary.json");
   EXPECT_EQ(eventsOf(got), eventsOf(want));
@@ -162,6 +224,28 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
   expectSamePlans(readJson(node / "plans.json"), readJson(dir / "replay" / "plans.json"));
   // The stale spell is one stop the node commanded, in ticks.csv as in the replay's.
   EXPECT_EQ(slurp(node / "ticks.csv").size(), slurp(dir / "replay" / "ticks.csv").size());
+
+  // What it published: paths, an empty one for the stale spell's stop and the committed path
+  // again after it; the cost grid over the map's 300 x 160 cells; a profile per tick.
+  const std::lock_guard<std::mutex> lock(published.m);
+  const std::vector<std::size_t>& sizes = published.path_sizes;
+  ASSERT_GE(sizes.size(), 3u);
+  const auto empty = std::find(sizes.begin(), sizes.end(), 0u);
+  ASSERT_NE(empty, sizes.end()) << "no empty path for the stop";
+  EXPECT_TRUE(std::any_of(empty, sizes.end(), [](std::size_t n) { return n > 0; }))
+      << "no path after the stop";
+  EXPECT_GT(sizes.back(), 0u);
+  ASSERT_TRUE(published.grid);
+  EXPECT_EQ(published.grid->info.width, 300u);
+  EXPECT_EQ(published.grid->info.height, 160u);
+  EXPECT_FLOAT_EQ(published.grid->info.resolution, 0.1f);
+  EXPECT_TRUE(std::all_of(published.grid->data.begin(), published.grid->data.end(),
+                          [](std::int8_t v) { return v >= -1 && v <= 100; }));
+  EXPECT_TRUE(std::any_of(published.grid->data.begin(), published.grid->data.end(),
+                          [](std::int8_t v) { return v >= 0; }));
+  ASSERT_FALSE(published.profiles.empty());
+  const json last = json::parse(published.profiles.back());
+  EXPECT_TRUE(last.contains("t") && last.contains("action") && last.contains("ms")) << last;
 }
 
 TEST(RosNode, WithoutAMasterItSaysWhereItLookedAndExits2) {
