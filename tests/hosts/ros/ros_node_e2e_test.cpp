@@ -248,6 +248,31 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
   EXPECT_TRUE(last.contains("t") && last.contains("action") && last.contains("ms")) << last;
 }
 
+// The live default, cloud_wait_s 0: no tick waits for clouds, a late one goes into a later
+// tick. The node still takes every cloud but perhaps the last (it may come after the last
+// tick) and stops for the real gap in them.
+TEST(RosNode, LiveWithoutWaitingForCloudsItStillTakesThemAndStopsForTheGap) {
+  tp::test::TempDir dir;
+  const fs::path config = dir.write(
+      "ros.yaml", rgator::test::worldConfig(
+                      "ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0], " + kKeepAll + "}\n", true));
+  writeFaultyBag(dir / "faults.bag");
+  const fs::path node = runNodeOnBag(dir, config, dir / "faults.bag", "2");
+  ASSERT_TRUE(fs::exists(node / "summary.json")) << slurp(dir / "node.err");
+  const json got = readJson(node / "summary.json");
+  EXPECT_EQ(got["outcome"], "completed");
+  // 81 stamps, 31 of them in the gap: 50 clouds, the last perhaps after the last tick; one
+  // is cut short (bad).
+  EXPECT_EQ(got["clouds"]["bad"], 1);
+  EXPECT_GE(got["clouds"]["delivered"].get<int>(), 49);
+  EXPECT_LE(got["clouds"]["delivered"].get<int>(), 50);
+  EXPECT_GE(readJson(node / "plans.json").size(), 1u);
+  std::vector<std::string> kinds;
+  for (const json& e : got.at("events")) kinds.push_back(e.at("kind"));
+  EXPECT_NE(std::find(kinds.begin(), kinds.end(), "stale_clouds"), kinds.end());
+  EXPECT_NE(std::find(kinds.begin(), kinds.end(), "clouds_resumed"), kinds.end());
+}
+
 TEST(RosNode, WithoutAMasterItSaysWhereItLookedAndExits2) {
   tp::test::TempDir d;
   const fs::path config = d.write("c.yaml", rgator::test::worldConfig("", true));
