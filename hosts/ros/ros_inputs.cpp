@@ -108,12 +108,6 @@ std::optional<double> RosInputs::lastCloudStamp() const {
   return log_.clouds.back().stamp_s;
 }
 
-std::size_t RosInputs::cloudsHeld() const {
-  std::size_t n = 0;
-  for (const auto& m : clouds_) n += m != nullptr;
-  return n;
-}
-
 rgator::CloudLoad RosInputs::loadCloud(std::size_t i) {
   sensor_msgs::PointCloud2ConstPtr msg = std::move(clouds_.at(i));
   const ReplayLog::Stamped& at = log_.clouds.at(i);

@@ -50,7 +50,6 @@ class RosInputs {
   std::optional<double> lastOdometryStamp() const;
   std::optional<double> lastCloudStamp() const;
   std::optional<double> lastSensorPoseStamp() const { return last_sensor_pose_s_; }
-  std::size_t cloudsHeld() const;  // messages not yet loaded by the replay
 
  private:
   rgator::CloudLoad loadCloud(std::size_t i);

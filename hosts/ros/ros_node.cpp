@@ -2,6 +2,7 @@
 
 #include <ros/callback_queue.h>
 #include <std_msgs/String.h>
+#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -40,7 +41,7 @@ RosNode::~RosNode() = default;
 void RosNode::refused(const std::string& why) {
   if (why.empty()) return;
   const double t = inputs_.lastOdometryStamp().value_or(0.0);
-  refusals_.push_back({t, "refused_message", why});
+  events_.push_back({t, "refused_message", why});
   std::cerr << "t = " << t << " s: refused_message: " << why << "\n";
 }
 
@@ -138,6 +139,21 @@ void RosNode::publishAfterTick(double t) {
   }
 }
 
+// With no message at all (odometry included) the log's time stands still and no tick runs, so
+// no tick can see the clouds go stale: past the same timeout in wall time the node stops the
+// vehicle itself; the next tick's path lifts the stop.
+void RosNode::watchInputs() {
+  const double silent_s = (ros::WallTime::now() - last_message_).toSec();
+  if (stop_published_ || silent_s <= settings_.replay.stale_cloud_timeout_s) return;
+  path_pub_.publish(pathMsg(Path{}, params_.frame_id, inputs_.lastOdometryStamp().value_or(0)));
+  stop_published_ = true;
+  const std::string why =
+      "no message for " + std::to_string(silent_s) +
+      " s of wall time (replay.stale_cloud_timeout_s): vehicle commanded to stop";
+  events_.push_back({inputs_.lastOdometryStamp().value_or(0.0), "inputs_stalled", why});
+  std::cerr << "inputs_stalled: " << why << "\n";
+}
+
 void RosNode::reportEvents() {
   const std::vector<rgator::ReplayEvent>& events = run_->progress().events;
   for (; events_reported_ < events.size(); ++events_reported_) {
@@ -153,6 +169,7 @@ std::optional<rgator::ReplayResult> RosNode::spin(const std::atomic<bool>& stop,
   heard();
   while (!stop && ros::ok()) {
     queue->callAvailable(ros::WallDuration(0.002));
+    if (run_) watchInputs();  // right after the callbacks: a long tick is no silence
     if (!run_) tryStart();
     if (run_) tickCovered();
     if (idle_exit_s > 0 && !waiting_since_ &&
@@ -161,7 +178,10 @@ std::optional<rgator::ReplayResult> RosNode::spin(const std::atomic<bool>& stop,
   }
   if (!run_) return std::nullopt;
   rgator::ReplayResult r = run_->finish(msSince(wall0) / 1e3);
-  r.events.insert(r.events.begin(), refusals_.begin(), refusals_.end());
+  r.events.insert(r.events.end(), events_.begin(), events_.end());
+  std::stable_sort(
+      r.events.begin(), r.events.end(),
+      [](const rgator::ReplayEvent& a, const rgator::ReplayEvent& b) { return a.t < b.t; });
   return r;
 }
 

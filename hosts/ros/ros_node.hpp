@@ -22,7 +22,8 @@ using rgator::RosParams;
 // grid and each tick's profile. Ticks are at rate_hz in the messages' time: tick t runs once
 // an odometry message stamped t or later has arrived (so the pose before t is known) and,
 // with ros.cloud_wait_s > 0, the clouds stamped up to t have (or the wait ran out). A stop
-// (stale clouds, no path) publishes an empty path: the follower's sign to stop.
+// (stale clouds, no path, no message at all for replay.stale_cloud_timeout_s of wall time)
+// publishes an empty path: the follower's sign to stop.
 class RosNode {
  public:
   // ros::init must have been called. Throws InputError for a config the replay refuses.
@@ -47,6 +48,7 @@ class RosNode {
   void tryStart();
   void tickCovered();
   void publishAfterTick(double t);
+  void watchInputs();
   void reportEvents();
 
   const PipelineConfig& config_;
@@ -66,7 +68,7 @@ class RosNode {
   // (a wait ran out; no more waiting until a cloud arrives).
   std::optional<ros::WallTime> waiting_since_;
   bool clouds_stalled_ = false;
-  std::vector<rgator::ReplayEvent> refusals_;
+  std::vector<rgator::ReplayEvent> events_;  // the node's own: refused messages, stalls
   ros::WallTime last_message_;
 };
 

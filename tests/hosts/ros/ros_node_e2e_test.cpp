@@ -186,10 +186,14 @@ void writeFaultyBag(const fs::path& path) {
   }
 }
 
+// The events of a summary as "t kind", but the node's own watchdog (inputs_stalled), which a
+// replay has no wall time for.
 std::vector<std::string> eventsOf(const json& summary) {
   std::vector<std::string> out;
   for (const json& e : summary.at("events"))
-    out.push_back(std::to_string(e.at("t").get<double>()) + " " + e.at("kind").get<std::string>());
+    if (e.at("kind") != "inputs_stalled")
+      out.push_back(std::to_string(e.at("t").get<double>()) + " " +
+                    e.at("kind").get<std::string>());
   return out;
 }
 
@@ -234,7 +238,12 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
   ASSERT_NE(empty, sizes.end()) << "no empty path for the stop";
   EXPECT_TRUE(std::any_of(empty, sizes.end(), [](std::size_t n) { return n > 0; }))
       << "no path after the stop";
-  EXPECT_GT(sizes.back(), 0u);
+  // The bag over, no message comes: past stale_cloud_timeout_s of wall time the node's watchdog
+  // stops the vehicle (a second empty path) while the last tick waits for clouds.
+  EXPECT_GE(std::count(sizes.begin(), sizes.end(), 0u), 2);
+  bool stalled = false;
+  for (const json& e : got.at("events")) stalled = stalled || e.at("kind") == "inputs_stalled";
+  EXPECT_TRUE(stalled);
   ASSERT_TRUE(published.grid);
   EXPECT_EQ(published.grid->info.width, 300u);
   EXPECT_EQ(published.grid->info.height, 160u);
