@@ -23,9 +23,11 @@ Eigen::Quaterniond quaternionOf(const geometry_msgs::Quaternion& q, const std::s
   return e.normalized();
 }
 
+// What the node publishes is stamped with log time, which comes from header stamps (never
+// negative); ros::Time refuses a negative one with an exception rather than bending it.
 ros::Time timeOf(double stamp_s) {
   ros::Time t;
-  t.fromSec(std::max(0.0, stamp_s));
+  t.fromSec(stamp_s);
   return t;
 }
 

@@ -56,6 +56,8 @@ void readMessages(rosbag::Bag& b, const fs::path& bag, const RosParams& p, RosIn
   }
 }
 
+// The bag's record time (the header stamps stay exact): rosbag refuses times below TIME_MIN
+// (1 ns), which a run starting at t = 0 has.
 ros::Time bagTime(double stamp_s) {
   ros::Time t;
   t.fromSec(stamp_s);
