@@ -169,12 +169,14 @@ std::optional<rgator::ReplayResult> RosNode::spin(const std::atomic<bool>& stop,
   heard();
   while (!stop && ros::ok()) {
     queue->callAvailable(ros::WallDuration(0.002));
-    if (run_) watchInputs();  // right after the callbacks: a long tick is no silence
-    if (!run_) tryStart();
-    if (run_) tickCovered();
+    // Silence is judged right after the callbacks, never after a long tick: what came during
+    // the tick is heard first.
     if (idle_exit_s > 0 && !waiting_since_ &&
         (ros::WallTime::now() - last_message_).toSec() > idle_exit_s)
       break;
+    if (run_) watchInputs();
+    if (!run_) tryStart();
+    if (run_) tickCovered();
   }
   if (!run_) return std::nullopt;
   rgator::ReplayResult r = run_->finish(msSince(wall0) / 1e3);

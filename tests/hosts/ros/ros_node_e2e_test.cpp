@@ -275,6 +275,7 @@ TEST(RosNode, LiveWithoutWaitingForCloudsItStillTakesThemAndStopsForTheGap) {
   EXPECT_EQ(got["clouds"]["bad"], 1);
   EXPECT_GE(got["clouds"]["delivered"].get<int>(), 49);
   EXPECT_LE(got["clouds"]["delivered"].get<int>(), 50);
+  if (HasFailure()) ADD_FAILURE() << "the node said:\n" << slurp(dir / "node.err") << got.dump(1);
   EXPECT_GE(readJson(node / "plans.json").size(), 1u);
   std::vector<std::string> kinds;
   for (const json& e : got.at("events")) kinds.push_back(e.at("kind"));
