@@ -31,7 +31,7 @@ cmake --build "$build" --target tp_fuzzers -j2
 corpus=$build/fuzz-corpus
 bash "$root/tests/fuzz/make_corpus.sh" "$build" "$corpus"
 failed=()
-names=(config vehicle soil_table dem map_server native_map lattice sensor_log pcd)
+names=(config vehicle soil_table dem map_server native_map lattice sensor_log pcd las)
 # The rosbag reader's fuzzer exists when the ROS 1 component is built (cmake/Ros1.cmake).
 [ -x "$build/bin/rosbag_fuzzer" ] && names+=(rosbag)
 for name in "${names[@]}"; do

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "las_file.hpp"
 #include "sensor_log.hpp"
 #include "tp/diagnostics.hpp"
 
@@ -32,7 +33,7 @@ const pcl::PCLPointField& coordinate(const pcl::PCLPointCloud2& blob, const char
   throw InputError(file + ": the cloud has no float32 or float64 field '" + name + "'");
 }
 
-float readCoordinate(const std::uint8_t* point, const pcl::PCLPointField& f) {
+double readCoordinate(const std::uint8_t* point, const pcl::PCLPointField& f) {
   if (f.datatype == pcl::PCLPointField::FLOAT32) {
     float v;
     std::memcpy(&v, point + f.offset, sizeof v);
@@ -40,7 +41,7 @@ float readCoordinate(const std::uint8_t* point, const pcl::PCLPointField& f) {
   }
   double v;
   std::memcpy(&v, point + f.offset, sizeof v);
-  return float(v);
+  return v;
 }
 
 }  // namespace
@@ -61,16 +62,12 @@ std::size_t dropNonFinite(pcl::PointCloud<pcl::PointXYZ>& cloud) {
   return before - cloud.size();
 }
 
-CloudFile readCloudFile(const std::filesystem::path& file) {
+CloudFile readCloudFile(const std::filesystem::path& file, const Eigen::Isometry3d& to_frame) {
   const std::string name = file.string();
   const std::string ext = lowerExtension(file);
-  if (ext == ".las" || ext == ".laz")
-    throw InputError(name +
-                     ": LAS/LAZ clouds cannot be read: no LAS library is packaged for Debian 12 "
-                     "(liblas was dropped, PDAL is not packaged); convert the file to PCD (e.g. "
-                     "`pdal translate in.las out.pcd`), see hosts/rgator/README.md");
+  if (ext == ".las" || ext == ".laz") return readLasFile(file, to_frame);
   if (ext != ".pcd")
-    throw InputError(name + ": unknown cloud format '" + ext + "' (PCD files are read)");
+    throw InputError(name + ": unknown cloud format '" + ext + "' (PCD and LAS files are read)");
   const pcl::PCLPointCloud2 blob = perception::readPcdBlob(name);
   const pcl::PCLPointField& fx = coordinate(blob, "x", name);
   const pcl::PCLPointField& fy = coordinate(blob, "y", name);
@@ -80,7 +77,10 @@ CloudFile readCloudFile(const std::filesystem::path& file) {
   out.cloud.reserve(out.points_read);
   for (std::size_t i = 0; i < out.points_read; ++i) {
     const std::uint8_t* p = blob.data.data() + i * blob.point_step;
-    out.cloud.push_back({readCoordinate(p, fx), readCoordinate(p, fy), readCoordinate(p, fz)});
+    const Eigen::Vector3d v =
+        to_frame *
+        Eigen::Vector3d(readCoordinate(p, fx), readCoordinate(p, fy), readCoordinate(p, fz));
+    out.cloud.push_back({float(v.x()), float(v.y()), float(v.z())});
   }
   out.non_finite = dropNonFinite(out.cloud);
   return out;

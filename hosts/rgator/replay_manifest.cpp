@@ -117,16 +117,14 @@ CloudSpec cloudSpec(const fs::path& manifest, const YAML::Node& n,
 }
 
 CloudLoad loadCloud(const CloudSpec& c) {
-  CloudFile f = readCloudFile(c.file);
+  // A world-frame file's points move into the sensor frame before they become float.
+  CloudFile f = readCloudFile(
+      c.file, c.world_frame ? c.sensor_to_world.inverse() : Eigen::Isometry3d::Identity());
   CloudLoad out;
   out.non_finite = f.non_finite;
   out.scan.stamp_s = c.t;
   out.scan.sensor_to_world = c.sensor_to_world;
   out.scan.cloud = std::move(f.cloud);
-  if (c.world_frame) {
-    const Eigen::Isometry3f to_sensor = c.sensor_to_world.inverse().cast<float>();
-    for (pcl::PointXYZ& p : out.scan.cloud) p.getVector3fMap() = to_sensor * p.getVector3fMap();
-  }
   return out;
 }
 

@@ -22,6 +22,7 @@ tp_add_fuzzer(native_map)
 tp_add_fuzzer(lattice)
 tp_add_fuzzer(sensor_log tp_perception)
 tp_add_fuzzer(pcd tp_perception)
+tp_add_fuzzer(las tp_rgator)
 if(TP_ROS_FOUND)  # the rosbag reader, when hosts/ros is built; its headers are C++17
   tp_add_fuzzer(rosbag tp_ros1)
   set_source_files_properties(rosbag_fuzzer.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)

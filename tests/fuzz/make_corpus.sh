@@ -51,6 +51,19 @@ head = [("WIDTH 40" if l.startswith("WIDTH") else "POINTS 40" if l.startswith("P
         for l in lines[:data + 1]]
 open(sys.argv[2], "w").write("\n".join(head + lines[data + 1:data + 41]) + "\n")
 PY
+  # LAS: the header, the CRS records and the first 40 points of each real file (its count
+  # patched), and the LAZ header alone.
+  python3 - "$data/lidar" "$out/las" <<'PY'
+import os, struct, sys
+src, dst = sys.argv[1], sys.argv[2]
+os.makedirs(dst, exist_ok=True)
+for name in ("Topography.las", "autzen_trim.las", "Topography.laz"):
+    b = bytearray(open(os.path.join(src, name), "rb").read())
+    start, length = struct.unpack_from("<I", b, 96)[0], struct.unpack_from("<H", b, 105)[0]
+    keep = 0 if name.endswith(".laz") else 40
+    struct.pack_into("<I", b, 107, keep)
+    open(os.path.join(dst, name + ".40"), "wb").write(b[:start + keep * length])
+PY
 fi
 
 for f in map_server native_map sensor_log pcd rosbag; do

@@ -40,6 +40,19 @@ bool sameCrs(const std::string& wkt_a, const std::string& wkt_b) {
   return a.IsSame(&b) != 0;
 }
 
+double crsLinearUnitMetres(const std::string& definition) {
+  gdal::QuietErrors quiet;
+  OGRSpatialReference srs;
+  const std::string shown = definition.size() > 80 ? definition.substr(0, 77) + "..." : definition;
+  if (!parse(definition, srs))
+    throw InputError("unknown coordinate reference system '" + shown +
+                     "': " + gdal::lastError("not recognised"));
+  if (srs.IsGeographic() || !srs.IsProjected())
+    throw InputError("coordinate reference system '" + shown +
+                     "' is not projected: its coordinates are no lengths");
+  return srs.GetLinearUnits();
+}
+
 bool isGeographicCrs(const std::string& wkt) {
   if (wkt.empty()) return false;
   gdal::QuietErrors quiet;

@@ -1,4 +1,4 @@
-// Clouds from other sources (../shared/data/lidar), read through PCL.
+// PCD clouds from other sources (../shared/data/lidar), read through PCL (LAS: las_file_test).
 #include "cloud_file.hpp"
 
 #include <gtest/gtest.h>
@@ -69,13 +69,6 @@ TEST(CloudFile, ReadsFloat64CoordinatesOfABinaryPcd) {
   double x0;
   std::memcpy(&x0, blob.data.data() + x_offset, sizeof x0);
   EXPECT_EQ(c.cloud[0].x, float(x0));
-}
-
-TEST(CloudFile, LasIsRefusedWithTheReasonAndTheWayOut) {
-  const fs::path file = lidarData("Topography.las");
-  REQUIRE_SHARED_DATA(file);
-  expectInputError(file, "no LAS library is packaged for Debian 12");
-  expectInputError(file, "convert the file to PCD");
 }
 
 TEST(CloudFile, CorruptTruncatedAndFieldlessFilesNameTheFile) {

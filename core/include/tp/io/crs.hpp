@@ -17,4 +17,9 @@ bool sameCrs(const std::string& wkt_a, const std::string& wkt_b);
 // True for a CRS whose units are angles (lat/lon): such a grid has no metric cell size.
 bool isGeographicCrs(const std::string& wkt);
 
+// Metres per unit of a projected CRS's axes ("EPSG:2949" -> 1, a CRS in international feet
+// -> 0.3048). Throws InputError naming the definition when OGR cannot read it or when its
+// coordinates are angles.
+double crsLinearUnitMetres(const std::string& definition);
+
 }  // namespace tp
