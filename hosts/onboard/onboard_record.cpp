@@ -1,5 +1,7 @@
 #include "onboard_record.hpp"
 
+#include <algorithm>
+
 namespace tp::onboard {
 
 namespace {
@@ -13,6 +15,17 @@ double planningMs(const std::map<std::string, double>& timing) {
 }
 
 }  // namespace
+
+void forgetBefore(OnboardRecord& record, double t, std::size_t max_samples) {
+  auto& plans = record.plans;
+  const auto keep =
+      std::find_if(plans.begin(), plans.end(), [t](const PlanSnapshot& p) { return p.t >= t; });
+  const auto first_kept = plans.empty() ? plans.begin() : std::min(keep, plans.end() - 1);
+  record.plans_forgotten += std::size_t(first_kept - plans.begin());
+  plans.erase(plans.begin(), first_kept);
+  for (auto& [module, ms] : record.tick_ms)
+    if (ms.size() > max_samples) ms.erase(ms.begin(), ms.end() - std::ptrdiff_t(max_samples));
+}
 
 void TickBookkeeper::record(double t, const TickResult& res, const Path& committed,
                             double mapping_ms) {

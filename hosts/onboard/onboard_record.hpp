@@ -19,7 +19,13 @@ struct OnboardRecord {
   // tick) and "mapping" (clouds and soil sightings into the belief since the last tick).
   std::map<std::string, std::vector<double>> tick_ms;
   std::vector<PlanSnapshot> plans;
+  std::size_t plans_forgotten = 0;  // dropped from the front of plans (forgetBefore)
+  std::size_t planCount() const { return plans_forgotten + plans.size(); }
 };
+
+// Bounds a record that grows for hours (a vehicle's node): drops the plans made before `t`
+// but the last one, and keeps each module's newest `max_samples` tick timings.
+void forgetBefore(OnboardRecord& record, double t, std::size_t max_samples);
 
 // Books one tick's result into an OnboardRecord. A repair sliced over several ticks is
 // summed until a tick ends it, so its snapshot carries the repair's whole time.

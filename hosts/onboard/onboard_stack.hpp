@@ -56,6 +56,10 @@ class OnboardStack {
   const perception::TerrainMapper* mapper() const { return mapper_.get(); }
   const OnboardRecord& record() const { return record_; }
   OnboardRecord takeRecord() { return std::move(record_); }
+  // See onboard::forgetBefore (onboard_record.hpp).
+  void forgetRecordBefore(double t, std::size_t max_samples) {
+    forgetBefore(record_, t, max_samples);
+  }
   // The belief, moved out at the end of a run: the plugins point at it, so the stack must not
   // be used afterwards (only destroyed).
   std::unique_ptr<TerrainMap> releaseBelief() { return std::move(pipeline_.map); }

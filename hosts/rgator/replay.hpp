@@ -60,6 +60,9 @@ struct ReplayResult {
   double stopped_s = 0;      // log time commanded to stop for stale clouds
   double path_length_m = 0;  // along the logged poses the ticks used
   double log_time_s = 0, wall_time_s = 0;
+  // Set when the run forgot its older figures (ReplayRun::forgetBefore): ticks, timings and
+  // plans cover only what came after it; the counts cover the whole run.
+  std::optional<double> forgotten_before_s;
   Pose2 start, goal;
   std::string prior;  // where the prior came from: "log" or "map"
   std::shared_ptr<const TerrainMap> prior_map, belief;

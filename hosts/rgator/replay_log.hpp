@@ -42,6 +42,10 @@ struct ReplayLog {
   std::function<SoilLabels(std::size_t, const TerrainMap& belief)> load_soil;
   std::vector<perception::LoggedPose> poses;  // stamp order
   std::string poses_name;                     // the file, for messages
+  // Entries forgotten from the front of clouds and poses (a node that runs for hours keeps a
+  // window, ros.keep_s). Indices count from the first entry ever: entry i of clouds is
+  // clouds[i - clouds_forgotten], and load_cloud takes i.
+  std::size_t clouds_forgotten = 0, poses_forgotten = 0;
 
   std::optional<std::filesystem::path> prior_file;  // a native map the log carries
   std::optional<Pose2> start, goal;

@@ -132,12 +132,12 @@ Pose2 ReplayRun::startPose() const {
 // first, as a sensor head delivers a revolution and its sighting.
 void ReplayRun::ingestUntil(double t) {
   for (;;) {
-    const bool cloud = ci_ < log_.clouds.size() && log_.clouds[ci_].stamp_s <= t + kStampSlack_s;
+    const bool cloud = ci_ < cloudsEnd() && cloudAt(ci_).stamp_s <= t + kStampSlack_s;
     const bool soil = si_ < log_.soil.size() && log_.soil[si_].stamp_s <= t + kStampSlack_s;
     if (!cloud && !soil) return;
     bool take_cloud = cloud;
     if (cloud && soil) {
-      const double a = log_.clouds[ci_].stamp_s, b = log_.soil[si_].stamp_s;
+      const double a = cloudAt(ci_).stamp_s, b = log_.soil[si_].stamp_s;
       take_cloud = a < b || (a == b && !last_was_cloud_);
     }
     last_was_cloud_ = take_cloud;
@@ -149,7 +149,7 @@ void ReplayRun::ingestUntil(double t) {
 }
 
 void ReplayRun::ingestCloud(std::size_t i, double t) {
-  const ReplayLog::Stamped& at = log_.clouds[i];
+  const ReplayLog::Stamped& at = cloudAt(i);
   const std::string where = at.name + " (t = " + num(at.stamp_s) + " s)";
   ++res_.clouds.delivered;
   const auto t0 = SteadyClock::now();
@@ -175,6 +175,7 @@ void ReplayRun::ingestCloud(std::size_t i, double t) {
   }
   stack_->integrate(c.scan);
   res_.clouds.ingest_ms.push_back(msSince(t0));
+  ingest_stamps_.push_back(t);
   ++res_.clouds.integrated;
   res_.clouds.points += c.scan.cloud.size();
   last_cloud_s_ = std::max(last_cloud_s_, at.stamp_s);
@@ -184,9 +185,9 @@ void ReplayRun::ingestCloud(std::size_t i, double t) {
 // The last pose logged before the tick (a pose stamped at the tick is where the vehicle got to
 // during it); a jump between consecutive poses is noted for the tick.
 void ReplayRun::advancePoses(double t) {
-  while (pi_ < log_.poses.size() && log_.poses[pi_].stamp_s < t) {
-    const perception::LoggedPose& p = log_.poses[pi_];
-    if (pi_ > 0) checkJump(log_.poses[pi_ - 1], p, t);
+  while (pi_ < posesEnd() && poseAt(pi_).stamp_s < t) {
+    const perception::LoggedPose& p = poseAt(pi_);
+    if (pi_ > 0) checkJump(poseAt(pi_ - 1), p, t);
     const Pose2 next{p.x, p.y, p.yaw};
     if (p.stamp_s >= start_s_) res_.path_length_m += (next.position() - pose_.position()).norm();
     pose_ = next;
@@ -255,6 +256,18 @@ bool ReplayRun::tickPlanner(double t) {
 
 void ReplayRun::event(double t, const char* kind, std::string detail) {
   res_.events.push_back({t, kind, std::move(detail)});
+}
+
+void ReplayRun::forgetBefore(double t, std::size_t max_samples) {
+  const auto ticks = std::find_if(res_.ticks.begin(), res_.ticks.end(),
+                                  [t](const ReplayTick& k) { return k.t >= t; });
+  res_.ticks.erase(res_.ticks.begin(), ticks);
+  const auto n =
+      std::lower_bound(ingest_stamps_.begin(), ingest_stamps_.end(), t) - ingest_stamps_.begin();
+  ingest_stamps_.erase(ingest_stamps_.begin(), ingest_stamps_.begin() + n);
+  res_.clouds.ingest_ms.erase(res_.clouds.ingest_ms.begin(), res_.clouds.ingest_ms.begin() + n);
+  stack_->forgetRecordBefore(t, max_samples);
+  res_.forgotten_before_s = t;
 }
 
 ReplayResult ReplayRun::finish(double wall_time_s) {

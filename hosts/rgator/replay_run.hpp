@@ -40,7 +40,23 @@ class ReplayRun {
   // afterwards.
   ReplayResult finish(double wall_time_s);
 
+  // For a run that lasts hours (the ROS node): drops the figures of what happened before `t`
+  // (ticks, cloud ingestion times, plans but the last, each module's tick timings beyond the
+  // newest `max_samples`); counts and the decisions to come are unchanged.
+  void forgetBefore(double t, std::size_t max_samples);
+  // The cursors into the log: the next pose and cloud a tick takes (absolute indices).
+  std::size_t nextPose() const { return pi_; }
+  std::size_t nextCloud() const { return ci_; }
+
  private:
+  std::size_t cloudsEnd() const { return log_.clouds_forgotten + log_.clouds.size(); }
+  std::size_t posesEnd() const { return log_.poses_forgotten + log_.poses.size(); }
+  const ReplayLog::Stamped& cloudAt(std::size_t i) const {
+    return log_.clouds[i - log_.clouds_forgotten];
+  }
+  const perception::LoggedPose& poseAt(std::size_t i) const {
+    return log_.poses[i - log_.poses_forgotten];
+  }
   double firstStamp() const;
   double lastStamp() const;
   Pose2 startPose() const;
@@ -66,6 +82,7 @@ class ReplayRun {
   bool stale_ = false, jump_pending_ = false, deliver_owed_ = false, goal_pending_ = false;
   std::string status_, failure_;
   ReplayResult res_;
+  std::vector<double> ingest_stamps_;  // of res_.clouds.ingest_ms, for forgetBefore
 };
 
 }  // namespace tp::rgator

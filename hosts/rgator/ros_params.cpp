@@ -57,6 +57,10 @@ const ParamSchema& RosParams::schema() {
                   "> 0: the same inputs per tick as a replay of the messages"),
       integerParam("cloud_queue", d.cloud_queue, 1, 1e6, "subscriber queue for clouds"),
       integerParam("odom_queue", d.odom_queue, 1, 1e7, "subscriber queue for odometry"),
+      numberParam("keep_s", d.keep_s, "s", 1.0, 1e7,
+                  "log time the node keeps of its inputs, ticks, timings and plans; older ones "
+                  "are forgotten (summary.json's figures cover the last keep_s, its counts the "
+                  "whole run)"),
   };
   return s;
 }
@@ -82,6 +86,7 @@ RosParams RosParams::fromParams(const ParamValues& v) {
   p.cloud_wait_s = v.number("cloud_wait_s");
   p.cloud_queue = int(v.integer("cloud_queue"));
   p.odom_queue = int(v.integer("odom_queue"));
+  p.keep_s = v.number("keep_s");
   return p;
 }
 

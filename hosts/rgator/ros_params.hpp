@@ -30,6 +30,9 @@ struct RosParams {
   // tick); > 0 makes the node tick on the same inputs as a replay of the same messages.
   double cloud_wait_s = 0.0;
   int cloud_queue = 100, odom_queue = 10000;  // subscriber queues (messages)
+  // Log time the node keeps of its inputs and figures (ticks, timings, plans): a node runs for
+  // a shift, so older entries are forgotten and its memory stays bounded (README.md, "ROS").
+  double keep_s = 600.0;
 
   static const ParamSchema& schema();
   // Throws InputError at the section's YAML position for a name that is not a ROS name.

@@ -1,5 +1,7 @@
 #include "ros_inputs.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "point_cloud2_scan.hpp"
@@ -57,7 +59,8 @@ std::string RosInputs::addOdometry(const nav_msgs::Odometry& msg) {
 
 std::string RosInputs::addCloud(const sensor_msgs::PointCloud2ConstPtr& msg) {
   const double stamp = msg->header.stamp.toSec();
-  const std::string where = name(params_.cloud_topic.c_str(), log_.clouds.size(), stamp);
+  const std::string where =
+      name(params_.cloud_topic.c_str(), log_.clouds_forgotten + log_.clouds.size(), stamp);
   return refusedBy([&] {
     if (!log_.clouds.empty() && stamp < log_.clouds.back().stamp_s)
       throw InputError(where + ": older than the last cloud (" + num(log_.clouds.back().stamp_s) +
@@ -108,9 +111,32 @@ std::optional<double> RosInputs::lastCloudStamp() const {
   return log_.clouds.back().stamp_s;
 }
 
+void RosInputs::forget(double before_s, std::size_t next_pose, std::size_t next_cloud) {
+  const std::size_t clouds =
+      std::min(next_cloud - std::min(next_cloud, log_.clouds_forgotten), log_.clouds.size());
+  log_.clouds.erase(log_.clouds.begin(), log_.clouds.begin() + std::ptrdiff_t(clouds));
+  clouds_.erase(clouds_.begin(), clouds_.begin() + std::ptrdiff_t(clouds));
+  log_.clouds_forgotten += clouds;
+  sensor_poses_.erase(sensor_poses_.begin(),
+                      sensor_poses_.lower_bound(std::int64_t(std::llround(before_s * 1e9))));
+  // Poses stamped up to `need` go but the last of them (what comes after interpolates from
+  // it), and none from the one before the next pose a tick takes (its jump check).
+  double need = before_s;
+  if (!log_.clouds.empty()) need = std::min(need, log_.clouds.front().stamp_s);
+  const std::size_t tick_needs = next_pose > 0 ? next_pose - 1 : 0;
+  const std::size_t limit =
+      std::min(tick_needs - std::min(tick_needs, log_.poses_forgotten), log_.poses.size());
+  std::size_t poses = 0;
+  while (poses < limit && poses + 1 < log_.poses.size() && log_.poses[poses + 1].stamp_s <= need)
+    ++poses;
+  log_.poses.erase(log_.poses.begin(), log_.poses.begin() + std::ptrdiff_t(poses));
+  log_.poses_forgotten += poses;
+}
+
 rgator::CloudLoad RosInputs::loadCloud(std::size_t i) {
-  sensor_msgs::PointCloud2ConstPtr msg = std::move(clouds_.at(i));
-  const ReplayLog::Stamped& at = log_.clouds.at(i);
+  if (i < log_.clouds_forgotten) throw InputError("cloud #" + std::to_string(i) + ": forgotten");
+  sensor_msgs::PointCloud2ConstPtr msg = std::move(clouds_.at(i - log_.clouds_forgotten));
+  const ReplayLog::Stamped& at = log_.clouds.at(i - log_.clouds_forgotten);
   if (!msg) throw InputError(at.name + ": loaded twice");
   rgator::CloudLoad c = cloudFromPointCloud2(*msg, at.name);
   c.scan.stamp_s = at.stamp_s;

@@ -45,6 +45,12 @@ class RosInputs {
   // A start before the first pose is moved to it (a goal that came before any odometry).
   void settleStart();
 
+  // Forgets what a run whose cursors are `next_pose` and `next_cloud` (ReplayRun) needs no
+  // more: the clouds before next_cloud (loaded), sensor poses stamped before `before_s`, and
+  // the poses before `before_s` but those a tick or a cloud to come interpolates from. A cloud
+  // stamped before what is kept then has no pose (a bad_cloud event).
+  void forget(double before_s, std::size_t next_pose, std::size_t next_cloud);
+
   ReplayLog& log() { return log_; }
   const ReplayLog& log() const { return log_; }
   std::optional<double> lastOdometryStamp() const;

@@ -21,7 +21,8 @@ RosNode::RosNode(const PipelineConfig& config, const PluginRegistry& registry)
       registry_(registry),
       settings_(rgator::ReplaySettings::fromConfig(config)),
       params_(RosParams::fromParams(config.hostSection("ros"))),
-      inputs_(params_, "ros:" + ros::this_node::getName()) {
+      inputs_(params_, "ros:" + ros::this_node::getName()),
+      history_(params_.keep_s, settings_.rate_hz) {
   const auto hints = ros::TransportHints().tcpNoDelay();
   clouds_sub_ =
       nh_.subscribe(params_.cloud_topic, params_.cloud_queue, &RosNode::onCloud, this, hints);
@@ -108,6 +109,7 @@ void RosNode::tickCovered() {
     const double t = run_->tickTime(next_k_++);
     if (!run_->tick(next_k_ - 1) && !stop_published_) std::cerr << run_->failure() << "\n";
     publishAfterTick(t);
+    history_.after(t, *run_, inputs_);
   }
 }
 
@@ -116,8 +118,8 @@ void RosNode::publishAfterTick(double t) {
   const onboard::OnboardRecord& rec = run_->stack().record();
   const rgator::ReplayResult& p = run_->progress();
   const bool stop = !p.ticks.empty() ? p.ticks.back().stop : run_->stack().hybrid().stopped();
-  if (rec.plans.size() != plans_published_ && !stop) {
-    plans_published_ = rec.plans.size();
+  if (rec.planCount() != plans_published_ && !stop) {
+    plans_published_ = rec.planCount();
     path_pub_.publish(pathMsg(rec.plans.back().path, params_.frame_id, t));
   }
   if (stop != stop_published_) {

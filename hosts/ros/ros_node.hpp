@@ -7,6 +7,7 @@
 
 #include <ros/ros.h>
 
+#include "history_window.hpp"
 #include "replay.hpp"
 #include "replay_run.hpp"
 #include "ros_inputs.hpp"
@@ -56,6 +57,7 @@ class RosNode {
   rgator::ReplaySettings settings_;
   RosParams params_;
   RosInputs inputs_;
+  HistoryWindow history_;
   ros::NodeHandle nh_;
   ros::Subscriber clouds_sub_, odom_sub_, goal_sub_, sensor_sub_;
   ros::Publisher path_pub_, costmap_pub_, profile_pub_;
