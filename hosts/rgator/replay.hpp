@@ -63,6 +63,7 @@ struct ReplayResult {
   // Set when the run forgot its older figures (ReplayRun::forgetBefore): ticks, timings and
   // plans cover only what came after it; the counts cover the whole run.
   std::optional<double> forgotten_before_s;
+  std::size_t events_forgotten = 0;  // dropped from the front of events
   Pose2 start, goal;
   std::string prior;  // where the prior came from: "log" or "map"
   std::shared_ptr<const TerrainMap> prior_map, belief;

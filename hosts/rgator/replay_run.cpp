@@ -262,6 +262,10 @@ void ReplayRun::forgetBefore(double t, std::size_t max_samples) {
   const auto ticks = std::find_if(res_.ticks.begin(), res_.ticks.end(),
                                   [t](const ReplayTick& k) { return k.t >= t; });
   res_.ticks.erase(res_.ticks.begin(), ticks);
+  const auto events = std::find_if(res_.events.begin(), res_.events.end(),
+                                   [t](const ReplayEvent& e) { return e.t >= t; });
+  res_.events_forgotten += std::size_t(events - res_.events.begin());
+  res_.events.erase(res_.events.begin(), events);
   const auto n =
       std::lower_bound(ingest_stamps_.begin(), ingest_stamps_.end(), t) - ingest_stamps_.begin();
   ingest_stamps_.erase(ingest_stamps_.begin(), ingest_stamps_.begin() + n);

@@ -41,8 +41,8 @@ class ReplayRun {
   ReplayResult finish(double wall_time_s);
 
   // For a run that lasts hours (the ROS node): drops the figures of what happened before `t`
-  // (ticks, cloud ingestion times, plans but the last, each module's tick timings beyond the
-  // newest `max_samples`); counts and the decisions to come are unchanged.
+  // (ticks, events, cloud ingestion times, plans but the last, each module's tick timings
+  // beyond the newest `max_samples`); counts and the decisions to come are unchanged.
   void forgetBefore(double t, std::size_t max_samples);
   // The cursors into the log: the next pose and cloud a tick takes (absolute indices).
   std::size_t nextPose() const { return pi_; }

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 
 #include "replay_run.hpp"
 #include "ros_inputs.hpp"
@@ -14,8 +15,8 @@ namespace tp::ros1 {
 class HistoryWindow {
  public:
   HistoryWindow(double keep_s, double rate_hz);
-  // After the tick at `t`.
-  void after(double t, rgator::ReplayRun& run, RosInputs& inputs);
+  // After the tick at `t`; returns the time before which it forgot, if it did now.
+  std::optional<double> after(double t, rgator::ReplayRun& run, RosInputs& inputs);
 
  private:
   double keep_s_;

@@ -109,7 +109,10 @@ void RosNode::tickCovered() {
     const double t = run_->tickTime(next_k_++);
     if (!run_->tick(next_k_ - 1) && !stop_published_) std::cerr << run_->failure() << "\n";
     publishAfterTick(t);
-    history_.after(t, *run_, inputs_);
+    if (const auto before = history_.after(t, *run_, inputs_))
+      events_.erase(std::remove_if(events_.begin(), events_.end(),
+                                   [&](const rgator::ReplayEvent& e) { return e.t < *before; }),
+                    events_.end());
   }
 }
 
@@ -117,6 +120,7 @@ void RosNode::publishAfterTick(double t) {
   reportEvents();
   const onboard::OnboardRecord& rec = run_->stack().record();
   const rgator::ReplayResult& p = run_->progress();
+  events_reported_ = std::max(events_reported_, p.events_forgotten);
   const bool stop = !p.ticks.empty() ? p.ticks.back().stop : run_->stack().hybrid().stopped();
   if (rec.planCount() != plans_published_ && !stop) {
     plans_published_ = rec.planCount();
@@ -157,9 +161,9 @@ void RosNode::watchInputs() {
 }
 
 void RosNode::reportEvents() {
-  const std::vector<rgator::ReplayEvent>& events = run_->progress().events;
-  for (; events_reported_ < events.size(); ++events_reported_) {
-    const rgator::ReplayEvent& e = events[events_reported_];
+  const rgator::ReplayResult& p = run_->progress();
+  for (; events_reported_ < p.events_forgotten + p.events.size(); ++events_reported_) {
+    const rgator::ReplayEvent& e = p.events[events_reported_ - p.events_forgotten];
     std::cerr << "t = " << e.t << " s: " << e.kind << ": " << e.detail << "\n";
   }
 }

@@ -20,11 +20,13 @@ struct Fed {
   std::vector<std::pair<double, std::function<void(RosInputs&)>>> messages;  // by stamp
 };
 
-// 100 Hz odometry along +x at 0.4 m/s, a ring cloud at 10 Hz, a goal at 0 and new ones at 10 s
-// and 20 s (each a re-seed, so that plans are made all along the drive).
+// 100 Hz odometry along +x at 0.4 m/s, a ring cloud at 10 Hz with a NaN point (an event each,
+// as from a driver's organised clouds), a goal at 0 and new ones at 10 s and 20 s (each a
+// re-seed, so that plans are made all along the drive).
 Fed drive() {
   Fed f;
-  const pcl::PointCloud<pcl::PointXYZ> ring = rgator::test::groundRing(0.5, 6.0);
+  pcl::PointCloud<pcl::PointXYZ> ring = rgator::test::groundRing(0.5, 6.0);
+  ring[0].z = std::numeric_limits<float>::quiet_NaN();
   for (int k = 0; k <= int(kDrive_s * 100); ++k) {
     const double t = 0.01 * k;
     nav_msgs::Odometry o;
@@ -116,7 +118,9 @@ TEST(HistoryWindow, ANodeThatForgetsDecidesTheSameAndHoldsOnlyItsWindow) {
   EXPECT_EQ(forgot.record.reseeds, kept.record.reseeds);
   EXPECT_EQ(forgot.clouds.integrated, kept.clouds.integrated);
   EXPECT_EQ(forgot.path_length_m, kept.path_length_m);
-  EXPECT_EQ(forgot.events.size(), kept.events.size());
+  EXPECT_EQ(forgot.events_forgotten + forgot.events.size(), kept.events.size());
+  EXPECT_GE(kept.events.size(), std::size_t(kDrive_s * 10) - 2);  // non_finite_points
+  EXPECT_LE(forgot.events.size(), std::size_t(1.25 * kKeep_s * 10) + 2);
   ASSERT_TRUE(forgot.forgotten_before_s);
   EXPECT_FALSE(kept.forgotten_before_s);
   EXPECT_EQ(forgot.ticks.back().t, kept.ticks.back().t);
