@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "replay_fixtures.hpp"
 #include "test_support.hpp"
 #include "tp/diagnostics.hpp"
 
@@ -16,10 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path lidarData(const std::string& name) { return tp::test::sharedDataDir() / "lidar" / name; }
-
-#define REQUIRE_SHARED_DATA(file) \
-  if (!fs::exists(file)) GTEST_SKIP() << file << " is absent (../shared/data)"
+using test::lidarData;
 
 void expectInputError(const fs::path& file, const std::string& text) {
   try {

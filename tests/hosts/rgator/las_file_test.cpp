@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cloud_file.hpp"
+#include "replay_fixtures.hpp"
 #include "test_support.hpp"
 #include "tp/diagnostics.hpp"
 #include "tp/io/crs.hpp"
@@ -20,10 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path lidarData(const std::string& name) { return tp::test::sharedDataDir() / "lidar" / name; }
-
-#define REQUIRE_SHARED_DATA(file) \
-  if (!fs::exists(file)) GTEST_SKIP() << file << " is absent (../shared/data)"
+using test::lidarData;
 
 std::string errorOf(const fs::path& file) {
   try {

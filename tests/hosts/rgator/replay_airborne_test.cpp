@@ -60,25 +60,11 @@ TEST(ReplayOfAnAirborneLas, MapsTheTileWhereItLiesWithTheHeightsOfItsPoints) {
   const fs::path prior = files / "prior.tif";
   writeGeoTiff(coarse, layers::kElevation, prior);
 
-  const std::string src = tp::test::sourceDir();
-  test::Loaded l("seed: 1\nvehicle: {include: " + src + "/configs/vehicles/rgator.yaml}\n" +
-                 "map: {type: files, elevation: " + prior.string() + ", resolution_m: 1.0}\n" +
-                 "cost_terms:\n  - {type: slope}\n"
-                 "primitives: {type: dubins, lattice_resolution_m: 1.0, heading_bins: 16}\n"
-                 "global_planner: {type: vd_rrt_star, max_iterations: 2000}\n"
-                 "local_repairer: {type: vd_dstar_lite, horizon_m: 30}\n"
-                 "mapping: {octree_resolution_m: 1.0, ground_radius_m: 1.0, "
-                 "obstacle_max_height_m: 2.0, residual_spacing_m: 1.0, max_range_m: 30}\n"
-                 "replay: {rate_hz: 20, map_update_hz: 1}\n");
+  test::Loaded l(test::demReplayConfig(prior, "resolution_m: 1.0", 1.0, 2000));
 
   const fs::path dir = l.dir / "log";
   fs::create_directories(dir);
-  {
-    std::ofstream poses(dir / "poses.csv");
-    poses << "t,x,y,z,roll,pitch,yaw\n";
-    for (int i = 0; i <= 10; ++i)
-      poses << 0.1 * i << ',' << sensor.x() << ',' << sensor.y() << ',' << ground << ",0,0,0\n";
-  }
+  test::writeStandingPoses(dir / "poses.csv", {sensor.x(), sensor.y(), ground}, 1.0);
   char yaml[768];
   std::snprintf(yaml, sizeof yaml,
                 "format: terrainplanner-replay-manifest\nversion: 1\nposes: poses.csv\n"

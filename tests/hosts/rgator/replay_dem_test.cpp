@@ -63,30 +63,16 @@ TEST(ReplayOnADem, SeedsOnTheGeoTiffPriorAndMapsTheCloudsOntoIt) {
   const double ground = dem.sampleBilinear(layers::kElevation, start);
   ASSERT_TRUE(std::isfinite(ground));
 
-  const std::string src = tp::test::sourceDir();
-  test::Loaded l("seed: 1\nvehicle: {include: " + src + "/configs/vehicles/rgator.yaml}\n" +
-                 "map: {type: files, elevation: " + tif.string() +
-                 ", z_scale: 0.01, resolution_m: 1.5}\n" +
-                 "cost_terms:\n  - {type: slope}\n"
-                 "primitives: {type: dubins, lattice_resolution_m: 1.5, heading_bins: 16}\n"
-                 "global_planner: {type: vd_rrt_star, max_iterations: 20000}\n"
-                 "local_repairer: {type: vd_dstar_lite, horizon_m: 30}\n"
-                 "hybrid: {repair_time_s: 30, reseed_time_s: 60, repair_slice_s: 30, "
-                 "repair_slice_iterations: 384, lookahead_m: 20}\n"
-                 "mapping: {octree_resolution_m: 1.5, ground_radius_m: 1.5, "
-                 "obstacle_max_height_m: 2.0, residual_spacing_m: 1.5, max_range_m: 30}\n"
-                 "replay: {rate_hz: 20, map_update_hz: 1}\n");
+  test::Loaded l(test::demReplayConfig(tif, "z_scale: 0.01, resolution_m: 1.5", 1.5, 20000,
+                                       "hybrid: {repair_time_s: 30, reseed_time_s: 60, "
+                                       "repair_slice_s: 30, repair_slice_iterations: 384, "
+                                       "lookahead_m: 20}\n"));
 
   const fs::path dir = l.dir / "log";
   fs::create_directories(dir);
   const Eigen::Vector3d sensor(start.x(), start.y(), ground + 2.0);
   pcl::io::savePCDFileBinary((dir / "a.pcd").string(), surfaceCloud(dem, sensor, 25.0));
-  {
-    std::ofstream poses(dir / "poses.csv");
-    poses << "t,x,y,z,roll,pitch,yaw\n";
-    for (int i = 0; i <= 20; ++i)
-      poses << 0.1 * i << ',' << start.x() << ',' << start.y() << ',' << ground << ",0,0,0\n";
-  }
+  test::writeStandingPoses(dir / "poses.csv", {start.x(), start.y(), ground}, 2.0);
   char yaml[512];
   std::snprintf(yaml, sizeof yaml,
                 "format: terrainplanner-replay-manifest\nversion: 1\nposes: poses.csv\n"

@@ -39,6 +39,29 @@ pcl::PointCloud<pcl::PointXYZ> groundRing(double height, double range, int rings
   return c;
 }
 
+std::string demReplayConfig(const fs::path& elevation, const std::string& map_options,
+                            double resolution_m, int max_iterations, const std::string& extra) {
+  const std::string r = std::to_string(resolution_m);
+  return "seed: 1\nvehicle: {include: " + tp::test::sourceDir() +
+         "/configs/vehicles/rgator.yaml}\nmap: {type: files, elevation: " + elevation.string() +
+         ", " + map_options + "}\ncost_terms:\n  - {type: slope}\n" +
+         "primitives: {type: dubins, lattice_resolution_m: " + r + ", heading_bins: 16}\n" +
+         "global_planner: {type: vd_rrt_star, max_iterations: " + std::to_string(max_iterations) +
+         "}\nlocal_repairer: {type: vd_dstar_lite, horizon_m: 30}\n" +
+         "mapping: {octree_resolution_m: " + r + ", ground_radius_m: " + r +
+         ", obstacle_max_height_m: 2.0, residual_spacing_m: " + r + ", max_range_m: 30}\n" +
+         "replay: {rate_hz: 20, map_update_hz: 1}\n" + extra;
+}
+
+void writeStandingPoses(const fs::path& csv, const Eigen::Vector3d& at, double duration) {
+  std::ofstream poses(csv);
+  poses << "t,x,y,z,roll,pitch,yaw\n";
+  for (int i = 0; i <= int(std::lround(duration * 10)); ++i)
+    poses << 0.1 * i << ',' << at.x() << ',' << at.y() << ',' << at.z() << ",0,0,0\n";
+}
+
+fs::path lidarData(const std::string& name) { return tp::test::sharedDataDir() / "lidar" / name; }
+
 std::vector<double> stamps(double from, double to, double step) {
   std::vector<double> s;
   for (int i = 0; from + i * step <= to + 1e-9; ++i) s.push_back(from + i * step);

@@ -46,6 +46,22 @@ ManifestLog writeDrivingLog(const std::filesystem::path& dir, double duration,
 // (16, 8), 1.2 m tall, on the small scenario's straight line beyond a LiDAR's 8 m at the start.
 TerrainMap truthWithBoulder(const PipelineConfig& config);
 
+// The R-Gator on a DEM prior (`map_options`: the files map's options after its elevation),
+// slope cost only, lattice, octree and ground model at the prior's `resolution_m`, 20 Hz
+// ticks; `extra` adds sections.
+std::string demReplayConfig(const std::filesystem::path& elevation, const std::string& map_options,
+                            double resolution_m, int max_iterations, const std::string& extra = "");
+
+// A manifest's pose CSV of a vehicle standing at `at` (x, y, ground z; level) at 10 Hz over
+// [0, duration].
+void writeStandingPoses(const std::filesystem::path& csv, const Eigen::Vector3d& at,
+                        double duration);
+
+// A file of ../shared/data/lidar (PROVENANCE.md there).
+std::filesystem::path lidarData(const std::string& name);
+#define REQUIRE_SHARED_DATA(file) \
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent (../shared/data)"
+
 // Stamps from `from` to `to` (inclusive) every `step`.
 std::vector<double> stamps(double from, double to, double step);
 
