@@ -93,11 +93,15 @@ void writeOutputs(const std::string& dir, const AssembledPipeline& p, const Quer
                   const Timed& t, const json& j) {
   hosts::OutputDirectory out(dir);
   std::ofstream(out.path("plan.json")) << j.dump(2) << "\n";
-  hosts::writePlanFigure(
-      *p.map,
-      {j["planner"].get<std::string>() + " from " + j["start"].dump() + " to " + j["goal"].dump(),
-       caption(j), q.start, q.goal, t.result.tree, t.result.path},
-      out.path("plan.png"));
+  hosts::PlanFigure figure;
+  figure.title =
+      j["planner"].get<std::string>() + " from " + j["start"].dump() + " to " + j["goal"].dump();
+  figure.caption = caption(j);
+  figure.start = q.start;
+  figure.goal = q.goal;
+  figure.tree = t.result.tree;
+  figure.path = t.result.path;
+  hosts::writePlanFigure(*p.map, figure, out.path("plan.png"));
   out.commit();
 }
 
