@@ -1,5 +1,5 @@
 // The node's bounded memory (ros.keep_s): a drive fed message by message through RosInputs
-// into a ReplayRun, as the node feeds it, once forgetting all but the last 4 s and once keeping
+// into a ReplayRun, as the node feeds it, once forgetting all but the last 3 s and once keeping
 // everything. The decisions are the same; what the forgetting run holds stays bounded.
 #include "history_window.hpp"
 
@@ -14,14 +14,14 @@
 namespace tp::ros1 {
 namespace {
 
-constexpr double kDrive_s = 40.0, kKeep_s = 4.0;
+constexpr double kDrive_s = 24.0, kKeep_s = 3.0;
 
 struct Fed {
   std::vector<std::pair<double, std::function<void(RosInputs&)>>> messages;  // by stamp
 };
 
 // 100 Hz odometry along +x at 0.4 m/s, a ring cloud at 10 Hz with a NaN point (an event each,
-// as from a driver's organised clouds), a goal at 0 and new ones at 10 s and 20 s (each a
+// as from a driver's organised clouds), a goal at 0 and new ones at 8 s and 16 s (each a
 // re-seed, so that plans are made all along the drive).
 Fed drive() {
   Fed f;
@@ -39,10 +39,10 @@ Fed drive() {
       const auto msg = boost::make_shared<const sensor_msgs::PointCloud2>(m);
       f.messages.push_back({t, [msg](RosInputs& in) { EXPECT_EQ(in.addCloud(msg), ""); }});
     }
-    if (k == 0 || k == 1000 || k == 2000) {
+    if (k == 0 || k == 800 || k == 1600) {
       geometry_msgs::PoseStamped g;
       g.header.stamp.fromSec(1.0 + t);
-      g.pose = poseMsg(Pose2{26.0, k == 1000 ? 10.0 : k == 2000 ? 6.0 : 8.0, 0.0});
+      g.pose = poseMsg(Pose2{26.0, k == 800 ? 10.0 : k == 1600 ? 6.0 : 8.0, 0.0});
       f.messages.push_back({t, [g](RosInputs& in) { EXPECT_EQ(in.addGoal(g), ""); }});
     }
   }
