@@ -23,6 +23,15 @@ std::string num(double v) {
   return buf;
 }
 
+// Drops the entries stamped before `t` from the front of a vector in time order; how many.
+template <class Stamped>
+std::size_t dropBefore(std::vector<Stamped>& v, double t) {
+  const auto keep = std::find_if(v.begin(), v.end(), [t](const Stamped& e) { return e.t >= t; });
+  const auto n = std::size_t(keep - v.begin());
+  v.erase(v.begin(), keep);
+  return n;
+}
+
 TerrainMap priorOf(const PipelineConfig& config, const ReplaySettings& s, const ReplayLog& log,
                    std::string& from) {
   const std::string& want = s.replay.prior;
@@ -259,13 +268,8 @@ void ReplayRun::event(double t, const char* kind, std::string detail) {
 }
 
 void ReplayRun::forgetBefore(double t, std::size_t max_samples) {
-  const auto ticks = std::find_if(res_.ticks.begin(), res_.ticks.end(),
-                                  [t](const ReplayTick& k) { return k.t >= t; });
-  res_.ticks.erase(res_.ticks.begin(), ticks);
-  const auto events = std::find_if(res_.events.begin(), res_.events.end(),
-                                   [t](const ReplayEvent& e) { return e.t >= t; });
-  res_.events_forgotten += std::size_t(events - res_.events.begin());
-  res_.events.erase(res_.events.begin(), events);
+  dropBefore(res_.ticks, t);
+  res_.events_forgotten += dropBefore(res_.events, t);
   const auto n =
       std::lower_bound(ingest_stamps_.begin(), ingest_stamps_.end(), t) - ingest_stamps_.begin();
   ingest_stamps_.erase(ingest_stamps_.begin(), ingest_stamps_.begin() + n);

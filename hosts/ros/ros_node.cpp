@@ -120,7 +120,6 @@ void RosNode::publishAfterTick(double t) {
   reportEvents();
   const onboard::OnboardRecord& rec = run_->stack().record();
   const rgator::ReplayResult& p = run_->progress();
-  events_reported_ = std::max(events_reported_, p.events_forgotten);
   const bool stop = !p.ticks.empty() ? p.ticks.back().stop : run_->stack().hybrid().stopped();
   if (rec.planCount() != plans_published_ && !stop) {
     plans_published_ = rec.planCount();
@@ -162,6 +161,8 @@ void RosNode::watchInputs() {
 
 void RosNode::reportEvents() {
   const rgator::ReplayResult& p = run_->progress();
+  // Events are reported before they can be forgotten; the index counts from the first ever.
+  events_reported_ = std::max(events_reported_, p.events_forgotten);
   for (; events_reported_ < p.events_forgotten + p.events.size(); ++events_reported_) {
     const rgator::ReplayEvent& e = p.events[events_reported_ - p.events_forgotten];
     std::cerr << "t = " << e.t << " s: " << e.kind << ": " << e.detail << "\n";
