@@ -15,9 +15,11 @@ option(TP_BUILD_TESTS "Build the tests" ON)
 option(TP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
-# GCC 12's -Wrestrict misfires on `"literal" + std::string&&` inside libstdc++ (GCC bug 105329).
+# GCC 12's -Wrestrict misfires on `"literal" + std::string&&` inside libstdc++ (GCC bug 105329);
+# with precompiled headers the same inlined code trips -Wstringop-overflow and -Warray-bounds
+# (GCC bugs 105651, 106199). The sanitizer pass checks bounds at run time.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict)
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
 endif()
 # libFuzzer targets (tests/fuzz): clang only. They need the whole tree instrumented for
 # coverage (fuzzer-no-link) and built with ASan + UBSan; only the fuzzers link libFuzzer's
@@ -66,6 +68,7 @@ target_include_directories(tp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tp_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
 
 include(cmake/TerrainPlannerPlugin.cmake)
+include(cmake/PrecompiledHeaders.cmake)
 include(cmake/Ros1.cmake)
 
 add_subdirectory(core)

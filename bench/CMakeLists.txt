@@ -20,3 +20,4 @@ endif()
 if(TARGET tp_sim)  # the benches that load configs/default.yaml need the simulator's sections
   target_link_libraries(tp_bench PRIVATE tp_sim)
 endif()
+tp_precompile_headers(tp_bench)

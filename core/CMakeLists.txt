@@ -22,3 +22,4 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # Lattice primitive files are JSON (tp/motion/lattice_file.hpp).
 target_link_libraries(tp_core PRIVATE nlohmann_json::nlohmann_json)
 add_subdirectory(ompl_bridge)
+tp_precompile_headers(tp_core)

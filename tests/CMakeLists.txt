@@ -24,6 +24,7 @@ function(tp_add_test_binary name dir)
                         nlohmann_json::nlohmann_json ${ARGN})
   target_compile_definitions(${name} PRIVATE ${TP_TEST_DEFINITIONS})
   add_dependencies(${name} tp_test_fixtures tplan)
+  tp_precompile_headers(${name} TESTS)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
@@ -68,7 +69,9 @@ if(TP_ROS_FOUND)
   target_include_directories(tp_ros_tests PRIVATE hosts/rgator)
   file(GLOB TP_ROS_TEST_SOURCES CONFIGURE_DEPENDS hosts/ros/*.cpp)
   list(REMOVE_ITEM TP_ROS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hosts/ros/sim_log_fixture.cpp)
-  set_source_files_properties(${TP_ROS_TEST_SOURCES} PROPERTIES COMPILE_OPTIONS -std=c++17)
+  # The precompiled headers are C++20's: these sources parse their own.
+  set_source_files_properties(${TP_ROS_TEST_SOURCES} PROPERTIES COMPILE_OPTIONS -std=c++17
+                              SKIP_PRECOMPILE_HEADERS ON)
 endif()
 add_subdirectory(soak)  # issue 11's soak: tp_soak, Soak.ShortRun (tests/soak/README.md)
 

@@ -6,3 +6,4 @@ file(GLOB TP_OMPL_BRIDGE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(tp_ompl_bridge STATIC ${TP_OMPL_BRIDGE_SOURCES})
 target_include_directories(tp_ompl_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tp_ompl_bridge PUBLIC tp_core tp_ompl)
+tp_precompile_headers(tp_ompl_bridge)

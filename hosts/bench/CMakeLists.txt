@@ -8,3 +8,4 @@ add_library(tp_benchmark STATIC
 target_include_directories(tp_benchmark PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp_benchmark PUBLIC tp_core tp_sim tp_host_common tp_viewer
                       nlohmann_json::nlohmann_json)
+tp_precompile_headers(tp_benchmark)

@@ -7,3 +7,4 @@ add_library(tp_host_common STATIC
   sample_stats.cpp tick_profile_json.cpp)
 target_include_directories(tp_host_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp_host_common PUBLIC tp_core nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+tp_precompile_headers(tp_host_common)

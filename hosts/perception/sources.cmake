@@ -8,3 +8,4 @@ target_include_directories(tp_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tp_perception SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(tp_perception PUBLIC tp_core tp_perception_scan pcl_common pcl_filters
                       pcl_io nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES})
+tp_precompile_headers(tp_perception)

@@ -6,3 +6,4 @@ add_library(tp_rgator STATIC
 target_include_directories(tp_rgator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp_rgator PUBLIC tp_core tp_onboard tp_perception tp_host_common
                       yaml-cpp pcl_common pcl_io nlohmann_json::nlohmann_json)
+tp_precompile_headers(tp_rgator)

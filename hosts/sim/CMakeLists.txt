@@ -10,3 +10,4 @@ add_library(tp_sim STATIC
 target_include_directories(tp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp_sim PUBLIC tp_core tp_sim_world tp_sim_lidar tp_perception tp_onboard
                       tp_host_common)
+tp_precompile_headers(tp_sim)

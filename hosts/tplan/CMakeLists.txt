@@ -20,3 +20,4 @@ if(TP_ROS_FOUND)  # tplan ros, tplan export-bag and `tplan replay BAG.bag`
   target_link_libraries(tplan PRIVATE tp_ros1)
 endif()
 install(TARGETS tplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+tp_precompile_headers(tplan)

@@ -15,3 +15,4 @@ add_dependencies(tp_soak tp_plugin_dubins tp_plugin_slope tp_plugin_soil_bekker
 add_test(NAME Soak.ShortRun
   COMMAND tp_soak --ticks 20000 --min-goals 5 --min-repairs 5 --json)
 set_tests_properties(Soak.ShortRun PROPERTIES LABELS soak TIMEOUT 600)
+tp_precompile_headers(tp_soak)

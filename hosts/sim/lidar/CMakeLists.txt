@@ -5,3 +5,4 @@ add_library(tp_sim_lidar STATIC
   lidar_emulator.cpp)
 target_include_directories(tp_sim_lidar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp_sim_lidar PUBLIC tp_core tp_perception_scan pcl_common)
+tp_precompile_headers(tp_sim_lidar)
