@@ -38,7 +38,7 @@ void VdDStarLite::configure(const PlannerContext& c) {
                                  c.map->geometry().resolution());
   footprint_reach_ = footprint.reach();
   sweep_ = dstar::LatticeSweepIndex(*lattice_, c.map->geometry(), footprint);
-  costs_ = std::make_unique<LatticeEdgeCosts>(*lattice_, *c.evaluator, c.vehicle);
+  costs_ = std::make_unique<LatticeEdgeCosts>(*lattice_, *c.evaluator);
 }
 
 void VdDStarLite::setBackbone(const Path& backbone, const Pose2&) {

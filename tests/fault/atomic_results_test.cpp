@@ -100,8 +100,9 @@ TEST(AtomicResults, BenchResultsThatDoNotFitLeaveNoHalfWrittenSummaryOrTrials) {
   test::TempDir whole;
   bench::writeResults(whole.path(), meta, {}, rows);
   ASSERT_GT(fs::file_size(whole / "summary.json"), kLimitBytes);
-  if (fs::exists(dir / "trials.csv"))
+  if (fs::exists(dir / "trials.csv")) {
     EXPECT_EQ(fs::file_size(dir / "trials.csv"), fs::file_size(whole / "trials.csv"));
+  }
 }
 
 }  // namespace

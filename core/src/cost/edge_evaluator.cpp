@@ -3,15 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tp/cost/cell_spans.hpp"
 #include "tp/cost/gauss_legendre.hpp"
 #include "tp/geometry/arc_motion.hpp"
-#include "tp/geometry/grid_crossings.hpp"
 
 namespace tp {
 
 namespace {
-
-constexpr double kGrazeLength = 1e-5;  // m of arc (integrateSegment)
 
 void overLimit(EdgeEvaluation& out, double s) {
   out.admissible = false, out.over_limit = true, out.check = "cost_limit";
@@ -149,54 +147,36 @@ void EdgeEvaluator::integrateSegment(const Pose2& start, const PrimitiveSegment&
                                      const CostLimit& limit, EdgeEvaluation& out) const {
   const double len = std::abs(seg.length), sign = seg.length < 0 ? -1.0 : 1.0;
   thread_local std::vector<double> cuts;
-  cuts.assign({0.0, len});
-  appendGridCrossings(start, seg.curvature, seg.length, map_->geometry(), cuts);
-  std::sort(cuts.begin(), cuts.end());
+  thread_local std::vector<CellSpan> spans;
   const GridGeometry& g = map_->geometry();
+  cellSpans(start, seg, g, cuts, spans);
   const double bin = footprint_.binWidth();
   const ArcMotion arc(start, seg.curvature);
-  // Each sub-interval lies in one cell: checking the footprint of that cell for every heading
-  // bin the sub-interval sweeps covers every pose of it (the table is conservative per cell and
-  // per bin), so admissibility is exact on the grid, not sampled.
-  // A sub-interval shorter than kGrazeLength is an arc grazing a grid line (an apex within
-  // ~1e-11 m of it): which side it falls on is rounding (the same motion rebuilt from a path's
-  // samples, or from an unwrapped yaw, differs by ~1e-15 m), so it is not checked, and is priced
-  // with the next cell checked. The body moves less than kGrazeLength meanwhile.
-  // With len >= kGrazeLength x (sub-intervals), the longest one is >= kGrazeLength: it is checked.
-  const bool may_graze = len >= kGrazeLength * double(cuts.size());
-  double grazed = 0.0;
-  CellIndex priced{-1 << 30, 0};
+  // Each span lies in one cell (up to pieces shorter than kGrazeLength): checking the footprint
+  // of that cell for every heading bin the span sweeps covers every pose of it (the table is
+  // conservative per cell and per bin), so admissibility is exact on the grid, not sampled.
   CellIndex last_cell{-1 << 30, 0};
   long last_bin = -1L << 40;
-  for (std::size_t i = 0; i + 1 < cuts.size() && out.admissible; ++i) {
-    const double a = cuts[i], b = cuts[i + 1], h = b - a;
-    if (h <= 1e-12) continue;
-    if (may_graze && h < kGrazeLength) {
-      grazed += h;
-      continue;
-    }
-    const Pose2 mid = arc.at(sign * 0.5 * (a + b));
+  for (const CellSpan& span : spans) {
+    const Pose2 mid = arc.at(sign * 0.5 * (span.a + span.b));
     if (!g.containsWorld(mid.position())) {
       out.admissible = false, out.check = "map", out.reason = "the edge leaves the map";
-      out.at_s = s0 + a;
+      out.at_s = s0 + span.a;
       return;
     }
-    const CellIndex c = g.cellAtUnchecked(mid.position());
-    const double ya = start.yaw + seg.curvature * sign * a,
-                 yb = start.yaw + seg.curvature * sign * b;
+    const CellIndex c = span.cell;
+    const double ya = start.yaw + seg.curvature * sign * span.a,
+                 yb = start.yaw + seg.curvature * sign * span.b;
     const long b0 = std::lround(std::min(ya, yb) / bin), b1 = std::lround(std::max(ya, yb) / bin);
     for (long k = b0; k <= b1 && out.admissible; ++k) {
       if (c == last_cell && k == last_bin) continue;
       last_cell = c, last_bin = k;
-      footprintClear({mid.x, mid.y, k * bin}, c, out, s0 + a, limit.terrain);
+      footprintClear({mid.x, mid.y, k * bin}, c, out, s0 + span.a, limit.terrain);
     }
     if (!out.admissible) return;
-    out.cost += (h + grazed) * (limit.terrain ? rasterIntegrand(c) : 1.0);
-    grazed = 0.0, priced = c;
-    if (limit.exceeded(out.cost, s0 + b)) return overLimit(out, s0 + b);
+    out.cost += (span.b - span.a) * (limit.terrain ? rasterIntegrand(c) : 1.0);
+    if (limit.exceeded(out.cost, s0 + span.b)) return overLimit(out, s0 + span.b);
   }
-  if (grazed > 0.0 && out.admissible)
-    out.cost += grazed * (limit.terrain ? rasterIntegrand(priced) : 1.0);
   if (out.admissible && limit.terrain && !pose_terms_.empty())
     integratePoseTerms(arc, len, sign, s0, limit, out);
 }
@@ -262,7 +242,7 @@ EdgeEvaluation EdgeEvaluator::checkPose(const Pose2& pose) const {
     out.admissible = false, out.check = "map", out.reason = "the pose is off the map";
     return out;
   }
-  const CellIndex c = map_->geometry().cellAtUnchecked(pose.position());
+  const CellIndex c = cellOnGrid(map_->geometry(), pose.position());
   if (footprintClear(pose, c, out, 0.0)) poseIntegrand(pose, out, 0.0);
   if (!out.admissible) out.cost = INFINITY;
   return out;

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "tp/cost/cell_spans.hpp"
 #include "tp/cost/gauss_legendre.hpp"
 #include "tp/geometry/arc_motion.hpp"
-#include "tp/geometry/grid_crossings.hpp"
 
 namespace tp {
 
@@ -26,8 +26,7 @@ constexpr double kContactMargin = 1e-4;
 
 }  // namespace
 
-LatticeEdgeCosts::LatticeEdgeCosts(const StateLattice& lattice, const EdgeEvaluator& evaluator,
-                                   const Vehicle& vehicle)
+LatticeEdgeCosts::LatticeEdgeCosts(const StateLattice& lattice, const EdgeEvaluator& evaluator)
     : lattice_(&lattice),
       evaluator_(&evaluator),
       body_length_(evaluator.bodyLength()),
@@ -106,26 +105,48 @@ LatticeEdgeCosts::Stencil LatticeEdgeCosts::build(const LatticePrimitive& p) con
 }
 
 bool LatticeEdgeCosts::touchesBoundary(const Pose2& start, const PrimitiveSegment& seg) const {
-  // Where the heading is parallel to an axis the path may graze a cell boundary: a crossing
-  // there is ill-conditioned (a position rounding of 1e-15 m moves it by ~1e-8 m, or makes or
-  // removes a sub-interval of that length). Lattice states lie on cell corners, so every start
-  // and end at an axis-parallel heading grazes two boundaries: the evaluator's sub-intervals
-  // near it depend on the absolute position, and only the evaluator itself can reproduce them.
+  // Where an arc's heading is parallel to an axis inside the segment, the arc may touch a grid
+  // line or dip across it by less than the rounding of its absolute position: the crossings
+  // there are ill-conditioned (cellSpans merges a touch within rounding, but not a dip of
+  // 1e-11 cells, whose piece is ~1e-5 m long). Straight segments and tangents at the ends are
+  // cellSpans' business (their pieces lie on the line or are shorter than kGrazeLength).
   const GridGeometry& g = evaluator_->map().geometry();
   const double len = std::abs(seg.length), sign = seg.length < 0 ? -1.0 : 1.0;
   const double turn = seg.curvature * sign * len;
+  if (turn == 0.0) return false;
   const double y0 = std::min(start.yaw, start.yaw + turn),
                y1 = std::max(start.yaw, start.yaw + turn);
   const ArcMotion arc(start, seg.curvature);
   for (long k = long(std::floor(y0 / M_PI_2 - 1e-6)); k <= long(std::ceil(y1 / M_PI_2 + 1e-6));
        ++k) {
-    const double q = double(k) * M_PI_2;
-    if (q < y0 - 1e-6 || q > y1 + 1e-6) continue;
-    // Straight: the whole segment; arc: the point whose heading is q.
-    const double s =
-        turn == 0.0 ? 0.0 : std::clamp((q - start.yaw) / (seg.curvature * sign), 0.0, len);
+    const double s = (double(k) * M_PI_2 - start.yaw) / (seg.curvature * sign);
+    if (!(s > 1e-9 && s < len - 1e-9)) continue;
     const Eigen::Vector2d d = (arc.at(sign * s).position() - g.origin()) * g.inverseResolution();
     if (nearInteger((k % 2 == 0) ? d.y() : d.x())) return true;
+  }
+  return false;
+}
+
+bool LatticeEdgeCosts::fragilePieces(const Pose2& start, const PrimitiveSegment& seg,
+                                     const std::vector<double>& cuts) const {
+  // cellSpans' decisions that rounding could flip elsewhere on the lattice: a piece within a
+  // factor of 4 of kGrazeLength (merged or not), a piece's midpoint near kOnGridLine of a line
+  // (put on it or not).
+  const GridGeometry& g = evaluator_->map().geometry();
+  const double sign = seg.length < 0 ? -1.0 : 1.0;
+  const ArcMotion arc(start, seg.curvature);
+  auto fragile = [](double v) {
+    const double f = std::abs(v - std::round(v));
+    return f >= 1e-2 * kOnGridLine && f < kFragile;
+  };
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double h = cuts[i + 1] - cuts[i];
+    if (h > 0.25 * kGrazeLength && h < 4.0 * kGrazeLength) return true;
+    if (h < kGrazeLength) continue;
+    const Eigen::Vector2d d =
+        (arc.at(sign * 0.5 * (cuts[i] + cuts[i + 1])).position() - g.origin()) *
+        g.inverseResolution();
+    if (fragile(d.x()) || fragile(d.y())) return true;
   }
   return false;
 }
@@ -136,24 +157,20 @@ bool LatticeEdgeCosts::buildSegment(const Pose2& start, const PrimitiveSegment& 
   if (touchesBoundary(start, seg)) return false;
   const GridGeometry& g = evaluator_->map().geometry();
   const FootprintTable& fp = evaluator_->footprint();
-  const double len = std::abs(seg.length), sign = seg.length < 0 ? -1.0 : 1.0;
-  std::vector<double> cuts{0.0, len};
-  appendGridCrossings(start, seg.curvature, seg.length, g, cuts);
-  std::sort(cuts.begin(), cuts.end());
+  const double sign = seg.length < 0 ? -1.0 : 1.0;
+  std::vector<double> cuts;
+  std::vector<CellSpan> spans;
+  cellSpans(start, seg, g, cuts, spans);
+  if (fragilePieces(start, seg, cuts)) return false;
   const double bin = fp.binWidth();
   const ArcMotion arc(start, seg.curvature);
   CellIndex last_cell{-1 << 30, 0};
   long last_bin = -1L << 40;
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    const double a = cuts[i], b = cuts[i + 1], h = b - a;
-    if (h > 1e-14 && h < 1e-10) return false;  // the evaluator skips h <= 1e-12
-    if (h <= 1e-12) continue;
-    const Pose2 mid = arc.at(sign * 0.5 * (a + b));
-    const Eigen::Vector2d d = (mid.position() - g.origin()) * g.inverseResolution();
-    if (nearInteger(d.x()) || nearInteger(d.y())) return false;
-    const CellIndex c{int(std::floor(d.x())), int(std::floor(d.y()))};
-    const double ya = start.yaw + seg.curvature * sign * a,
-                 yb = start.yaw + seg.curvature * sign * b;
+  for (const CellSpan& span : spans) {
+    const Pose2 mid = arc.at(sign * 0.5 * (span.a + span.b));
+    const CellIndex c = span.cell;
+    const double ya = start.yaw + seg.curvature * sign * span.a,
+                 yb = start.yaw + seg.curvature * sign * span.b;
     if (nearInteger(ya / bin + 0.5) || nearInteger(yb / bin + 0.5)) return false;
     const long b0 = std::lround(std::min(ya, yb) / bin), b1 = std::lround(std::max(ya, yb) / bin);
     for (long k = b0; k <= b1; ++k) {
@@ -165,7 +182,7 @@ bool LatticeEdgeCosts::buildSegment(const Pose2& start, const PrimitiveSegment& 
     }
     st.cx0 = std::min(st.cx0, c.ix), st.cx1 = std::max(st.cx1, c.ix);
     st.cy0 = std::min(st.cy0, c.iy), st.cy1 = std::max(st.cy1, c.iy);
-    st.raster.push_back({std::ptrdiff_t(c.iy) * g.nx() + c.ix, h});
+    st.raster.push_back({std::ptrdiff_t(c.iy) * g.nx() + c.ix, span.b - span.a});
   }
   return true;
 }

@@ -22,14 +22,17 @@ std::string slurp(const std::filesystem::path& p) {
 // A 40 m x 40 m synthetic world with relief, soil patches and posts (2 % of the cells), all
 // three cost terms (soil, slope, attitude), the Jackal and the 0.5 m x 16 heading Dubins
 // lattice.
-AssembledPipeline assemble(const test::TempDir& dir, double map_resolution) {
+// `origin`: the map's, as YAML ("[0, 0]" puts lattice states on exactly represented corners).
+AssembledPipeline assemble(const test::TempDir& dir, double map_resolution,
+                           const std::string& origin = "[0, 0]") {
   dir.write("vehicle.yaml", slurp(std::filesystem::path(test::sourceDir()) / "configs" /
                                   "vehicles" / "jackal.yaml"));
   const int cells = int(std::lround(40.0 / map_resolution));
   const auto file =
       dir.write("config.yaml",
                 "seed: 5\nvehicle: {include: vehicle.yaml}\n"
-                "map: {type: synthetic, cells_x: " +
+                "map: {type: synthetic, origin: " +
+                    origin + ", cells_x: " +
                     std::to_string(cells) + ", cells_y: " + std::to_string(cells) +
                     ", resolution_m: " + std::to_string(map_resolution) +
                     ", amplitude_m: 0.5, wavelength_m: 20.0, obstacle_density: 0.02}\n"
@@ -49,9 +52,11 @@ void expectSameAsEvaluator(const AssembledPipeline& p, const LatticeEdgeCosts& c
   const StateLattice& l = p.primitives->lattice();
   const GridGeometry& g = p.map->geometry();
   std::mt19937_64 rng(seed);
+  const int x0 = int(std::floor(g.origin().x() / l.resolution())),
+            y0 = int(std::floor(g.origin().y() / l.resolution()));
   const int nx = int(g.nx() * g.resolution() / l.resolution());
   const int ny = int(g.ny() * g.resolution() / l.resolution());
-  std::uniform_int_distribution<int> ix(-1, nx + 1), iy(-1, ny + 1);
+  std::uniform_int_distribution<int> ix(x0 - 1, x0 + nx + 1), iy(y0 - 1, y0 + ny + 1);
   std::uniform_int_distribution<std::size_t> prim(0, l.primitives().size() - 1);
   int finite = 0, lethal = 0;
   for (int i = 0; i < edges; ++i) {
@@ -75,21 +80,34 @@ void expectSameAsEvaluator(const AssembledPipeline& p, const LatticeEdgeCosts& c
 TEST(LatticeEdgeCosts, EqualsTheEvaluatorOnRandomEdgesOfARealisticWorld) {
   test::TempDir dir;
   AssembledPipeline p = assemble(dir, 0.1);
-  const LatticeEdgeCosts costs(p.primitives->lattice(), *p.evaluator, p.vehicle);
+  const LatticeEdgeCosts costs(p.primitives->lattice(), *p.evaluator);
   ASSERT_TRUE(costs.commensurate());
-  // Primitives that start or end at an axis-parallel heading graze cell boundaries (lattice
-  // states are cell corners) and have no stencil; the others do.
   std::printf("%zu of %zu primitives have a stencil\n", costs.stencilPrimitives(),
               p.primitives->lattice().primitives().size());
-  EXPECT_GT(costs.stencilPrimitives(), p.primitives->lattice().primitives().size() / 3);
+  // Lattice states are cell corners: the primitives along grid lines or tangent to them at
+  // their ends (those starting or ending at an axis-parallel heading) have stencils too, since
+  // cellSpans makes their partition position-independent.
+  EXPECT_GE(costs.stencilPrimitives(), p.primitives->lattice().primitives().size() * 9 / 10);
   expectSameAsEvaluator(p, costs, 20000, 1);
   EXPECT_GT(costs.fastEvaluations(), 20000u / 4);
+}
+
+TEST(LatticeEdgeCosts, EqualsTheEvaluatorWhereTheMapsCornersCarryRounding) {
+  // -20.3 and -7.1 are whole numbers of cells from 0, so lattice states are still corners, but
+  // no binary fraction: a corner's world coordinates, and so which side of a grid line a path
+  // along it falls on, are rounding. The stencil, built at one corner, must hold at all.
+  test::TempDir dir;
+  AssembledPipeline p = assemble(dir, 0.1, "[-20.3, -7.1]");
+  const LatticeEdgeCosts costs(p.primitives->lattice(), *p.evaluator);
+  ASSERT_TRUE(costs.commensurate());
+  EXPECT_GE(costs.stencilPrimitives(), p.primitives->lattice().primitives().size() * 9 / 10);
+  expectSameAsEvaluator(p, costs, 20000, 4);
 }
 
 TEST(LatticeEdgeCosts, FollowsMapChanges) {
   test::TempDir dir;
   AssembledPipeline p = assemble(dir, 0.1);
-  LatticeEdgeCosts costs(p.primitives->lattice(), *p.evaluator, p.vehicle);
+  LatticeEdgeCosts costs(p.primitives->lattice(), *p.evaluator);
   // New posts and a raised hill in the middle of the map, through the pipeline's update.
   const GridGeometry& g = p.map->geometry();
   const CellRegion r = g.regionOf({15.0, 15.0}, {25.0, 25.0});
@@ -110,7 +128,7 @@ TEST(LatticeEdgeCosts, FollowsMapChanges) {
 TEST(LatticeEdgeCosts, FallsBackWhenTheResolutionsAreNotCommensurate) {
   test::TempDir dir;
   AssembledPipeline p = assemble(dir, 0.2);  // 0.5 m lattice on 0.2 m cells: 2.5 cells
-  const LatticeEdgeCosts costs(p.primitives->lattice(), *p.evaluator, p.vehicle);
+  const LatticeEdgeCosts costs(p.primitives->lattice(), *p.evaluator);
   EXPECT_FALSE(costs.commensurate());
   EXPECT_EQ(costs.stencilPrimitives(), 0u);
   expectSameAsEvaluator(p, costs, 2000, 3);

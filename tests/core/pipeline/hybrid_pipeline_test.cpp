@@ -467,7 +467,9 @@ TEST(HybridPipeline, TheProgressDoesNotPassACuspBeforeTheVehicle) {
   // 1 cm towards the reverse arc: near the cusp its samples are nearer than the forward ones.
   const std::vector<std::size_t> at = progressWhileDriving(h, path, {0.0, 0.01});
   for (std::size_t i = 0; i < at.size(); ++i) {
-    if (i <= cusp) ASSERT_LE(at[i], cusp) << "tick " << i;
+    if (i <= cusp) {
+      ASSERT_LE(at[i], cusp) << "tick " << i;
+    }
     ASSERT_NEAR(path[at[i]].s, path[i].s, 0.1) << "tick " << i;
   }
 }

@@ -82,9 +82,10 @@ TEST(PcdHeader, EveryEncodingPclWritesPassesAndReadsBack) {
   const auto cloud = threePoints();
   for (const int encoding : {0, 1, 2}) {
     const std::string file = (dir / ("e" + std::to_string(encoding) + ".pcd")).string();
-    if (encoding == 0) ASSERT_EQ(writer.writeASCII(file, cloud), 0);
-    if (encoding == 1) ASSERT_EQ(writer.writeBinary(file, cloud), 0);
-    if (encoding == 2) ASSERT_EQ(writer.writeBinaryCompressed(file, cloud), 0);
+    const int written = encoding == 0   ? writer.writeASCII(file, cloud)
+                        : encoding == 1 ? writer.writeBinary(file, cloud)
+                                        : writer.writeBinaryCompressed(file, cloud);
+    ASSERT_EQ(written, 0);
     const PcdHeader h = readPcdHeader(file);
     EXPECT_EQ(int(h.encoding), encoding);
     EXPECT_EQ(h.points, 3u);

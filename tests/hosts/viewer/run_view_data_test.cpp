@@ -64,7 +64,7 @@ void write(Written& w, int max_side = 0) {
   belief.addFloatLayer("lethal", 0.0f);
   sim::RunResult r;
   r.tick_ms["total"] = {1.0, 2.0};
-  r.plans.push_back({0.0, "seeded", "", {{{10.5, -4.5, 0.0}, 0.0, 0.0, false}}});
+  r.plans.push_back({0.0, "seeded", "", {{{10.5, -4.5, 0.0}, 0.0, 0.0, false}}, {}, {}});
   RunViewInputs in;
   in.truth = &truth;
   in.prior = &prior;

@@ -25,7 +25,7 @@ sim::RunResult run() {
   r.tick_ms["total"] = {120.0, 0.5, 0.25, 7.123456, 0.5};
   r.tick_ms["lidar"] = {3, 1, 1, 1, 1};
   r.tick_ms["repair"] = {6.5};
-  r.plans.push_back({0.0, "seeded", "", straight(0, 10, 11)});
+  r.plans.push_back({0.0, "seeded", "", straight(0, 10, 11), {}, {}});
   r.plans.push_back({0.03, "repaired", "lethal", straight(2, 10, 5), 6.5, 120.0});
   return r;
 }

@@ -21,9 +21,10 @@ namespace tp {
 //
 // What falls back to the evaluator (so every answer, cost and admissibility, stays its answer):
 // lattice and map not commensurate; a primitive whose decomposition sits on a rounding edge (a
-// sub-interval's midpoint on a cell boundary, a heading on a bin boundary, the path grazing a
-// boundary with an axis-parallel heading: what the evaluator reads there depends on the
-// absolute position's rounding); an edge near the map's
+// piece's midpoint near the on-grid-line tolerance, a piece near kGrazeLength, a heading on a
+// bin boundary, an arc whose apex inside the segment touches a grid line: see cellSpans, which
+// makes paths along grid lines and tangent to them at their ends position-independent); an
+// edge near the map's
 // border; an edge whose body may touch an obstacle within 0.1 mm (the FCL narrow phase decides
 // there); a pose term that says lethal. Near obstacles the evaluator asks FCL whether the body
 // box at each sub-interval's midpoint pose overlaps an occupied cell; those poses are fixed
@@ -33,10 +34,9 @@ namespace tp {
 // such edge.
 class LatticeEdgeCosts {
  public:
-  // Both must outlive this object. Reads the evaluator's cost model, footprint table and
-  // quadrature order; `vehicle` is the one the evaluator was made for (its body box).
-  LatticeEdgeCosts(const StateLattice& lattice, const EdgeEvaluator& evaluator,
-                   const Vehicle& vehicle);
+  // Both must outlive this object. Reads the evaluator's cost model, footprint table, body box
+  // and quadrature order.
+  LatticeEdgeCosts(const StateLattice& lattice, const EdgeEvaluator& evaluator);
 
   // J(e), +inf when inadmissible.
   double cost(const LatticeState& from, const LatticePrimitive& primitive) const;
@@ -88,6 +88,8 @@ class LatticeEdgeCosts {
 
   Stencil build(const LatticePrimitive& p) const;
   bool touchesBoundary(const Pose2& start, const PrimitiveSegment& seg) const;
+  bool fragilePieces(const Pose2& start, const PrimitiveSegment& seg,
+                     const std::vector<double>& cuts) const;
   bool buildSegment(const Pose2& start, const PrimitiveSegment& seg, Stencil& st,
                     std::vector<CellIndex>& cells) const;
   void buildNodes(const Pose2& start, const PrimitiveSegment& seg, Stencil& st) const;
