@@ -19,8 +19,8 @@
 #include <variant>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #if __has_include(<Eigen/Geometry>)
 #include <Eigen/Core>

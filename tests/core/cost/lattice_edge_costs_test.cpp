@@ -28,18 +28,17 @@ AssembledPipeline assemble(const test::TempDir& dir, double map_resolution,
   dir.write("vehicle.yaml", slurp(std::filesystem::path(test::sourceDir()) / "configs" /
                                   "vehicles" / "jackal.yaml"));
   const int cells = int(std::lround(40.0 / map_resolution));
-  const auto file =
-      dir.write("config.yaml",
-                "seed: 5\nvehicle: {include: vehicle.yaml}\n"
-                "map: {type: synthetic, origin: " +
-                    origin + ", cells_x: " +
-                    std::to_string(cells) + ", cells_y: " + std::to_string(cells) +
-                    ", resolution_m: " + std::to_string(map_resolution) +
-                    ", amplitude_m: 0.5, wavelength_m: 20.0, obstacle_density: 0.02}\n"
-                    "cost_terms: [{type: soil_bekker, table: " +
-                    test::sourceDir() +
-                    "/configs/soils/paper.yaml}, {type: slope}, {type: attitude}]\n"
-                    "primitives: {type: dubins, lattice_resolution_m: 0.5, heading_bins: 16}\n");
+  const auto file = dir.write(
+      "config.yaml",
+      "seed: 5\nvehicle: {include: vehicle.yaml}\n"
+      "map: {type: synthetic, origin: " +
+          origin + ", cells_x: " + std::to_string(cells) + ", cells_y: " + std::to_string(cells) +
+          ", resolution_m: " + std::to_string(map_resolution) +
+          ", amplitude_m: 0.5, wavelength_m: 20.0, obstacle_density: 0.02}\n"
+          "cost_terms: [{type: soil_bekker, table: " +
+          test::sourceDir() +
+          "/configs/soils/paper.yaml}, {type: slope}, {type: attitude}]\n"
+          "primitives: {type: dubins, lattice_resolution_m: 0.5, heading_bins: 16}\n");
   PluginRegistry registry;
   registry.addDirectory(test::pluginDir());
   return assemblePipeline(loadPipelineConfig(file, registry), registry);
