@@ -42,7 +42,7 @@ std::optional<LatticeSearchGraph::Vertex> LatticeSearchGraph::find(const Lattice
 
 std::optional<LatticeSearchGraph::Vertex> LatticeSearchGraph::vertex(const LatticeState& s) {
   if (!contains(s)) return std::nullopt;
-  auto [it, added] = ids_.emplace(pack(s), Vertex(states_.size()));
+  auto [it, added] = ids_.try_emplace(pack(s), Vertex(states_.size()));  // no node if known
   if (added) {
     states_.push_back(s);
     cost_.resize(cost_.size() + max_out_, std::numeric_limits<double>::quiet_NaN());

@@ -179,6 +179,9 @@ bool LatticeEdgeCosts::buildSegment(const Pose2& start, const PrimitiveSegment& 
       const int b = fp.binOf(double(k) * bin);
       for (const CellIndex& o : fp.bin(b)) cells.push_back({c.ix + o.ix, c.iy + o.iy});
       addBodyCells({mid.x, mid.y, double(k) * bin}, c, b, st);
+      const std::ptrdiff_t centre = std::ptrdiff_t(c.iy) * g.nx() + c.ix;
+      if (std::find(st.centres.begin(), st.centres.end(), centre) == st.centres.end())
+        st.centres.push_back(centre);
     }
     st.cx0 = std::min(st.cx0, c.ix), st.cx1 = std::max(st.cx1, c.ix);
     st.cy0 = std::min(st.cy0, c.iy), st.cy1 = std::max(st.cy1, c.iy);
@@ -249,6 +252,12 @@ bool LatticeEdgeCosts::insideMargin(const Stencil& st, int bx, int by) const {
 LatticeEdgeCosts::Footprint LatticeEdgeCosts::classify(const Stencil& st,
                                                        std::ptrdiff_t base) const {
   if (!lethal_) return Footprint::clear;
+  // The evaluator's fast path, pose by pose: no lethal cell within the footprint's reach of any
+  // checked pose's cell clears every footprint.
+  const LethalNeighbourhood& near = evaluator_->lethalNeighbourhood();
+  if (std::all_of(st.centres.begin(), st.centres.end(),
+                  [&](std::ptrdiff_t c) { return near.noneNear(std::size_t(base + c)); }))
+    return Footprint::clear;
   bool any = false;  // the common case: one branch-free, vectorisable pass over the runs
   for (const Run& run : st.footprint) {
     const float* row = lethal_ + base + run.offset;

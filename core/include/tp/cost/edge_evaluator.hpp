@@ -71,6 +71,8 @@ class EdgeEvaluator {
   const CostModel& costModel() const { return *model_; }
   const EdgeEvaluatorParams& params() const { return params_; }
   const FootprintTable& footprint() const { return footprint_; }
+  // Lethal cells within the footprint's reach of each cell, current with the last onMapChanged.
+  const LethalNeighbourhood& lethalNeighbourhood() const { return near_lethal_; }
   // The body the planner keeps clear of obstacles: the vehicle's footprint plus the clearance.
   double bodyLength() const { return body_length_; }
   double bodyWidth() const { return body_width_; }

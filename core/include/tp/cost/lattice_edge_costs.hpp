@@ -76,7 +76,8 @@ class LatticeEdgeCosts {
     bool usable = false;
     int cx0 = 0, cy0 = 0, cx1 = 0, cy1 = 0;  // bounding box of the midpoint cells, relative
     std::vector<Run> footprint;
-    std::vector<BodyCell> body;  // over all checked poses
+    std::vector<std::ptrdiff_t> centres;  // the cells of the checked poses, distinct
+    std::vector<BodyCell> body;           // over all checked poses
     std::vector<RasterStep> raster;
     std::vector<PoseNode> nodes;
     std::vector<Segment> segments;
