@@ -1,4 +1,5 @@
-add_library(tp_vd_dstar_lite_engine STATIC lattice_sweep_index.cpp lattice_search_graph.cpp
+add_library(tp_vd_dstar_lite_engine STATIC lattice_sweep_index.cpp lattice_state_index.cpp
+                                           lattice_search_graph.cpp
                                            lattice_dstar_lite.cpp backbone_goals.cpp)
 target_include_directories(tp_vd_dstar_lite_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tp_vd_dstar_lite_engine PUBLIC tp_core)

@@ -1,6 +1,7 @@
 #include "lattice_search_graph.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tp::dstar {
 
@@ -20,12 +21,13 @@ LatticeSearchGraph::LatticeSearchGraph(const StateLattice& lattice, search::Latt
     max_in_ = std::max(max_in_, int(in.size()));
     for (int k = 0; k < int(out.size()); ++k) out_slot_[index(*out[k])] = k;
   }
-}
-
-std::uint64_t LatticeSearchGraph::pack(const LatticeState& s) const {
-  // 28 bits per coordinate (+-134 million cells) and 8 for the heading.
-  return (std::uint64_t(std::uint32_t(s.ix) & 0xFFFFFFFu) << 36) |
-         (std::uint64_t(std::uint32_t(s.iy) & 0xFFFFFFFu) << 8) | std::uint64_t(s.heading & 0xFF);
+  // The window's bounding square of lattice positions.
+  const double r = lattice.resolution();
+  const int ix0 = int(std::floor((window.x - window.radius) / r)),
+            iy0 = int(std::floor((window.y - window.radius) / r));
+  const int ix1 = int(std::ceil((window.x + window.radius) / r)),
+            iy1 = int(std::ceil((window.y + window.radius) / r));
+  ids_ = LatticeStateIndex(ix0, iy0, ix1 - ix0 + 1, iy1 - iy0 + 1, headings);
 }
 
 bool LatticeSearchGraph::contains(const LatticeState& s) const {
@@ -35,22 +37,23 @@ bool LatticeSearchGraph::contains(const LatticeState& s) const {
 }
 
 std::optional<LatticeSearchGraph::Vertex> LatticeSearchGraph::find(const LatticeState& s) const {
-  auto it = ids_.find(pack(s));
-  if (it == ids_.end()) return std::nullopt;
-  return it->second;
+  const Vertex v = ids_.find(s);
+  if (v == LatticeStateIndex::kNone) return std::nullopt;
+  return v;
 }
 
 std::optional<LatticeSearchGraph::Vertex> LatticeSearchGraph::vertex(const LatticeState& s) {
   if (!contains(s)) return std::nullopt;
-  auto [it, added] = ids_.try_emplace(pack(s), Vertex(states_.size()));  // no node if known
-  if (added) {
+  Vertex& id = ids_.slot(s);
+  if (id == LatticeStateIndex::kNone) {
+    id = Vertex(states_.size());
     states_.push_back(s);
     cost_.resize(cost_.size() + max_out_, std::numeric_limits<double>::quiet_NaN());
     stale_.resize(stale_.size() + max_out_, 0);
     succ_.resize(succ_.size() + max_out_, kUnknown);
     pred_.resize(pred_.size() + max_in_, kUnknown);
   }
-  return it->second;
+  return id;
 }
 
 LatticeSearchGraph::Vertex LatticeSearchGraph::successorId(Vertex u, int slot) {

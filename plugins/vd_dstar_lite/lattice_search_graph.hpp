@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
+#include "lattice_state_index.hpp"
 #include "tp/motion/state_lattice.hpp"
 #include "tp/search/lattice_oracle.hpp"
 
@@ -23,9 +23,9 @@ struct SearchWindow {
 };
 
 // The state lattice inside a window as the graph D* Lite searches (tp/search/dstar_lite.hpp):
-// states are hashed on packed (ix, iy, heading) into dense ids on first sight; successors and
-// predecessors come from the lattice (the configured primitive set); edge costs J(e) are
-// evaluated once and cached until refresh() re-prices them. Each vertex also caches the ids of
+// states get dense ids on first sight (LatticeStateIndex over the window's bounding square);
+// successors and predecessors come from the lattice (the configured primitive set); edge costs J(e)
+// are evaluated once and cached until refresh() re-prices them. Each vertex also caches the ids of
 // its neighbours, so an expansion hashes nothing once its neighbourhood is known.
 class LatticeSearchGraph {
  public:
@@ -74,7 +74,6 @@ class LatticeSearchGraph {
   static constexpr Vertex kUnknown = std::numeric_limits<Vertex>::max();
   static constexpr Vertex kOutside = kUnknown - 1;
 
-  std::uint64_t pack(const LatticeState& s) const;
   std::size_t index(const LatticePrimitive& p) const { return std::size_t(&p - prims_); }
   double edgeCost(Vertex u, int slot);
   Vertex successorId(Vertex u, int slot);
@@ -87,7 +86,7 @@ class LatticeSearchGraph {
   double heuristic_per_cell_;
   int max_out_ = 0, max_in_ = 0;
   std::vector<int> out_slot_;  // per primitive: its index among those departing its heading
-  std::unordered_map<std::uint64_t, Vertex> ids_;
+  LatticeStateIndex ids_;
   std::vector<LatticeState> states_;
   std::vector<double> cost_;  // vertex * max_out_ + slot; NaN = not evaluated yet, or stale
   std::vector<char> stale_;   // vertex * max_out_ + slot: read once, marked stale since
