@@ -139,16 +139,21 @@ bool LatticeEdgeCosts::fragilePieces(const Pose2& start, const PrimitiveSegment&
     const double f = std::abs(v - std::round(v));
     return f >= 1e-2 * kOnGridLine && f < kFragile;
   };
+  auto fragileAt = [&](double a, double b) {
+    const Eigen::Vector2d d =
+        (arc.at(sign * 0.5 * (a + b)).position() - g.origin()) * g.inverseResolution();
+    return fragile(d.x()) || fragile(d.y());
+  };
+  bool any_long = false;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double h = cuts[i + 1] - cuts[i];
     if (h > 0.25 * kGrazeLength && h < 4.0 * kGrazeLength) return true;
     if (h < kGrazeLength) continue;
-    const Eigen::Vector2d d =
-        (arc.at(sign * 0.5 * (cuts[i] + cuts[i + 1])).position() - g.origin()) *
-        g.inverseResolution();
-    if (fragile(d.x()) || fragile(d.y())) return true;
+    any_long = true;
+    if (fragileAt(cuts[i], cuts[i + 1])) return true;
   }
-  return false;
+  // Only short pieces (a segment of a few um): one span, the cell of the segment's midpoint.
+  return !any_long && cuts.back() > 1e-12 && fragileAt(0.0, cuts.back());
 }
 
 bool LatticeEdgeCosts::buildSegment(const Pose2& start, const PrimitiveSegment& seg, Stencil& st,
