@@ -19,11 +19,13 @@ if [ "${1:-}" != "--no-sanitize" ]; then
   # takes ~7 minutes, and every part it drives is tested under them on its own. So do the ROS
   # tests that first drive the simulator over the boulder world (~45 s a test process under
   # ASan): the node, the bag reader and the export run under the sanitizers in
-  # RosNode.SensorFaults..., RosbagLog.* and the rosbag fuzzer.
+  # RosNode.SensorFaults..., RosbagLog.* and the rosbag fuzzer. The three slowest tests under
+  # the sanitizers (~5 minutes between them) run in the Release pass only too: their code runs
+  # under them in ReplayCli.*, the other OmplPlanner.* tests and the other EveryPlanner cases.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:fast_unwind_on_malloc=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
     ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure \
-    -E '^(DefaultScenario\.|ExportedBag\.|RosNode\.ABagPlayedOverALiveMaster)'
+    -E '^(DefaultScenario\.|ExportedBag\.|RosNode\.ABagPlayedOverALiveMaster|ReplayOfASimulatorLog\.|OmplPlanner\.RrtxStaticOnDubinsNeverReports|OmplPlanners/EveryPlanner\..*/SORRTstar_dubins)'
   # Every fuzzer for a fixed, seeded number of inputs in a clang 14 tree of its own
   # (tests/fuzz/README.md): the same inputs on every run, so a finding reproduces by hand.
   "$root/scripts/fuzz.sh" "${TP_FUZZ_RUNS:-25000}"
