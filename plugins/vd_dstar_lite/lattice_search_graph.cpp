@@ -14,6 +14,10 @@ LatticeSearchGraph::LatticeSearchGraph(const StateLattice& lattice, search::Latt
       heuristic_per_cell_(heuristic_scale * lattice.resolution()) {
   const int headings = lattice.headings().size();
   out_slot_.assign(lattice.primitives().size(), -1);
+  // J >= heuristic_scale x length; shrunk by 1e-9 so that the sum of the evaluator's rounded
+  // sub-interval lengths still exceeds it.
+  for (const LatticePrimitive& p : lattice.primitives())
+    lower_.push_back((1.0 - 1e-9) * heuristic_scale * p.length());
   for (int h = 0; h < headings; ++h) {
     const auto& out = lattice.departing(h);
     const auto& in = lattice.arriving(h);
@@ -76,8 +80,7 @@ LatticeSearchGraph::Vertex LatticeSearchGraph::predecessorId(Vertex v, int slot)
   return pred_[at];
 }
 
-double LatticeSearchGraph::edgeCost(Vertex u, int slot) {
-  const std::size_t at = std::size_t(u) * max_out_ + slot;
+double LatticeSearchGraph::edgeCost(std::size_t at) {
   return std::isnan(cost_[at]) ? reprice(at) : cost_[at];
 }
 
@@ -107,8 +110,8 @@ std::optional<LatticeSearchGraph::CachedEdge> LatticeSearchGraph::cachedEdge(
 }
 
 double LatticeSearchGraph::heuristic(Vertex a, Vertex b) const {
-  return heuristic_per_cell_ *
-         std::hypot(double(states_[a].ix - states_[b].ix), double(states_[a].iy - states_[b].iy));
+  const double dx = states_[a].ix - states_[b].ix, dy = states_[a].iy - states_[b].iy;
+  return heuristic_per_cell_ * std::sqrt(dx * dx + dy * dy);  // exact integers: no hypot needed
 }
 
 const LatticePrimitive* LatticeSearchGraph::primitiveBetween(Vertex u, Vertex v) const {

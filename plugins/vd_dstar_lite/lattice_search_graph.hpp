@@ -25,12 +25,28 @@ struct SearchWindow {
 // The state lattice inside a window as the graph D* Lite searches (tp/search/dstar_lite.hpp):
 // states get dense ids on first sight (LatticeStateIndex over the window's bounding square);
 // successors and predecessors come from the lattice (the configured primitive set); edge costs J(e)
-// are evaluated once and cached until refresh() re-prices them. Each vertex also caches the ids of
-// its neighbours, so an expansion hashes nothing once its neighbourhood is known.
+// are evaluated on first need and cached until refresh() re-prices them; the walks hand D* Lite
+// each edge unpriced, with J(e) >= heuristic_scale x the primitive's length as its lower bound, so
+// that an edge is priced only when the search needs its cost. Each vertex also caches the ids of
+// its neighbours, so an expansion looks nothing up once its neighbourhood is known.
 class LatticeSearchGraph {
  public:
   using Vertex = std::uint32_t;
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  // An edge as the walks hand it to D* Lite (tp/search/dstar_lite.hpp's edgeCost): its cost is
+  // read from the cache or priced on value().
+  class Edge {
+   public:
+    Edge(LatticeSearchGraph& g, std::size_t at, double lower) : g_(&g), at_(at), lower_(lower) {}
+    double lowerBound() const { return lower_; }
+    double value() const { return g_->edgeCost(at_); }
+
+   private:
+    LatticeSearchGraph* g_;
+    std::size_t at_;
+    double lower_;
+  };
 
   // heuristic_scale: a lower bound of the cost per metre (1 for J, whose integrand is >= 1).
   LatticeSearchGraph(const StateLattice& lattice, search::LatticeEdgeCost cost, SearchWindow window,
@@ -75,7 +91,7 @@ class LatticeSearchGraph {
   static constexpr Vertex kOutside = kUnknown - 1;
 
   std::size_t index(const LatticePrimitive& p) const { return std::size_t(&p - prims_); }
-  double edgeCost(Vertex u, int slot);
+  double edgeCost(std::size_t at);
   Vertex successorId(Vertex u, int slot);
   Vertex predecessorId(Vertex v, int slot);
 
@@ -86,6 +102,7 @@ class LatticeSearchGraph {
   double heuristic_per_cell_;
   int max_out_ = 0, max_in_ = 0;
   std::vector<int> out_slot_;  // per primitive: its index among those departing its heading
+  std::vector<double> lower_;  // per primitive: a lower bound of its J on any map
   LatticeStateIndex ids_;
   std::vector<LatticeState> states_;
   std::vector<double> cost_;  // vertex * max_out_ + slot; NaN = not evaluated yet, or stale
@@ -97,11 +114,11 @@ class LatticeSearchGraph {
 
 template <class F>
 void LatticeSearchGraph::forEachSuccessor(Vertex u, F&& f) {
-  const int n = int(lattice_->departing(states_[u].heading).size());
-  for (int k = 0; k < n; ++k) {
+  const auto& departing = lattice_->departing(states_[u].heading);
+  for (int k = 0; k < int(departing.size()); ++k) {
     const Vertex v = successorId(u, k);
     if (v == kOutside) continue;
-    f(v, edgeCost(u, k));
+    f(v, Edge(*this, std::size_t(u) * max_out_ + k, lower_[index(*departing[k])]));
   }
 }
 
@@ -111,9 +128,10 @@ void LatticeSearchGraph::forEachPredecessor(Vertex v, F&& f) {
   for (int k = 0; k < int(arriving.size()); ++k) {
     const Vertex u = predecessorId(v, k);
     if (u == kOutside) continue;
-    const int slot = out_slot_[index(*arriving[k])];
-    succ_[std::size_t(u) * max_out_ + slot] = v;
-    f(u, edgeCost(u, slot));
+    const std::size_t p = index(*arriving[k]);
+    const std::size_t at = std::size_t(u) * max_out_ + out_slot_[p];
+    succ_[at] = v;
+    f(u, Edge(*this, at, lower_[p]));
   }
 }
 

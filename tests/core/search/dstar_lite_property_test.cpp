@@ -14,24 +14,51 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A random directed graph with integer positions, integer edge costs >= the Chebyshev distance
 // (so the integer Chebyshev heuristic is consistent and every key, g and rhs is an exact integer
-// in a double: the checks below compare with ==).
+// in a double: the checks below compare with ==). With `lazy`, the walks hand the engine edges
+// priced on demand, with the Chebyshev distance as their lower bound, and count the pricings.
 struct RandomGraph {
   struct Edge {
     std::uint32_t from, to;
     double cost;
   };
+  class PricedOnDemand {
+   public:
+    PricedOnDemand(double lower, double cost, std::size_t& priced)
+        : lower_(lower), cost_(cost), priced_(&priced) {}
+    double lowerBound() const { return lower_; }
+    double value() const { return ++*priced_, cost_; }
+
+   private:
+    double lower_, cost_;
+    std::size_t* priced_;
+  };
   std::vector<std::array<int, 2>> pos;
   std::vector<Edge> edges;
   std::vector<std::vector<std::size_t>> out, in;  // edge indices
+  bool lazy = false;
+  std::size_t reads = 0, priced = 0;  // edges handed to the engine, and of those priced (lazy)
 
   std::size_t vertexCount() const { return pos.size(); }
   template <class F>
   void forEachSuccessor(std::uint32_t u, F&& f) {
-    for (std::size_t e : out[u]) f(edges[e].to, edges[e].cost);
+    for (std::size_t e : out[u]) hand(edges[e].to, edges[e], f);
   }
   template <class F>
   void forEachPredecessor(std::uint32_t v, F&& f) {
-    for (std::size_t e : in[v]) f(edges[e].from, edges[e].cost);
+    for (std::size_t e : in[v]) hand(edges[e].from, edges[e], f);
+  }
+  template <class F>
+  void hand(std::uint32_t other, const Edge& e, F& f) {
+    ++reads;
+    if (lazy)
+      f(other, PricedOnDemand(chebyshev(e.from, e.to), e.cost, priced));
+    else
+      f(other, e.cost);
+  }
+  // The exact costs of the edges leaving u, for the checks (not counted).
+  template <class F>
+  void forEachOutEdge(std::uint32_t u, F&& f) const {
+    for (std::size_t e : out[u]) f(edges[e].to, edges[e].cost);
   }
   double heuristic(std::uint32_t a, std::uint32_t b) const { return chebyshev(a, b); }
   double chebyshev(std::uint32_t a, std::uint32_t b) const {
@@ -82,8 +109,8 @@ void checkInvariants(Engine& d, RandomGraph& g, const std::vector<double>& termi
     double expect = terminal[v];
     if (!(terminal[v] < kInf)) {
       expect = kInf;
-      g.forEachSuccessor(v,
-                         [&](std::uint32_t s, double c) { expect = std::min(expect, c + d.g(s)); });
+      g.forEachOutEdge(v,
+                       [&](std::uint32_t s, double c) { expect = std::min(expect, c + d.g(s)); });
     }
     ASSERT_EQ(d.rhs(v), expect) << where << ": rhs of vertex " << v;
     const bool bad = d.g(v) != d.rhs(v);
@@ -112,7 +139,7 @@ void checkPath(Engine& d, RandomGraph& g, const std::vector<double>& terminal, d
   double sum = 0.0;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     double best = kInf;
-    g.forEachSuccessor(path[i], [&](std::uint32_t s, double c) {
+    g.forEachOutEdge(path[i], [&](std::uint32_t s, double c) {
       if (s == path[i + 1]) best = std::min(best, c);
     });
     ASSERT_LT(best, kInf) << where << ": step " << i << " is not an edge";
@@ -143,11 +170,19 @@ void randomChange(std::mt19937& rng, RandomGraph& g, Engine& d, std::vector<doub
   d.edgeCostChanged(e.from, e.to, old, e.cost);
 }
 
-TEST(DStarLiteProperty, MatchesDijkstraAfterRandomChangesAndStartMoves) {
-  std::mt19937 rng(20020);
+struct TrialCounts {
   int checked = 0, reachable = 0;
+  std::size_t reads = 0, priced = 0;
+};
+
+// 1500 random graphs, each through 6 batches of changes and start moves, every batch checked
+// against the oracle and the invariants.
+TrialCounts runRandomTrials(bool lazy) {
+  std::mt19937 rng(20020);
+  TrialCounts counts;
   for (int trial = 0; trial < 1500; ++trial) {
     RandomGraph g = makeGraph(rng);
+    g.lazy = lazy;
     const std::size_t n = g.vertexCount();
     std::uniform_int_distribution<std::uint32_t> vertex(0, n - 1);
     std::vector<double> terminal(n, kInf);
@@ -163,11 +198,12 @@ TEST(DStarLiteProperty, MatchesDijkstraAfterRandomChangesAndStartMoves) {
           "trial " + std::to_string(trial) + " batch " + std::to_string(batch);
       d.computeShortestPath();
       const double expect = oracleCost(g, d.start(), terminal);
-      ASSERT_EQ(d.startCost(), expect) << where;
+      EXPECT_EQ(d.startCost(), expect) << where;
       checkInvariants(d, g, terminal, where);
       checkPath(d, g, terminal, expect, where);
-      ++checked;
-      reachable += expect < kInf;
+      if (::testing::Test::HasFailure()) return counts;
+      ++counts.checked;
+      counts.reachable += expect < kInf;
       // Move the start: along the cheapest edge (as a vehicle would) or anywhere.
       const auto path = d.extractPath();
       if (path.size() > 1 && rng() % 2)
@@ -177,10 +213,26 @@ TEST(DStarLiteProperty, MatchesDijkstraAfterRandomChangesAndStartMoves) {
       for (int c = std::uniform_int_distribution<int>(1, 4)(rng); c > 0; --c)
         randomChange(rng, g, d, terminal);
     }
+    counts.reads += g.reads, counts.priced += g.priced;
   }
+  return counts;
+}
+
+TEST(DStarLiteProperty, MatchesDijkstraAfterRandomChangesAndStartMoves) {
+  const TrialCounts n = runRandomTrials(false);
   // The generator must produce both reachable and unreachable cases, or the test proves little.
-  EXPECT_GT(reachable, checked / 4);
-  EXPECT_LT(reachable, checked);
+  EXPECT_GT(n.reachable, n.checked / 4);
+  EXPECT_LT(n.reachable, n.checked);
+}
+
+// The same trials with edges priced on demand: the same answers and invariants (an unpriced edge
+// never holds an rhs), and the lower bounds spare a good share of the pricings.
+TEST(DStarLiteProperty, EdgesPricedOnDemandGiveTheSameAnswersWithFewerPricings) {
+  const TrialCounts eager = runRandomTrials(false), lazy = runRandomTrials(true);
+  EXPECT_EQ(lazy.checked, eager.checked);
+  EXPECT_EQ(lazy.reads, eager.reads);  // the same search, step for step
+  EXPECT_LT(lazy.priced, 3 * eager.reads / 4);
+  EXPECT_GT(lazy.priced, 0u);
 }
 
 // The stored-key check is what catches a wrong k_m: an engine that forgot k_m would store keys

@@ -20,6 +20,18 @@ struct DStarKey {
   friend bool operator<=(const DStarKey& a, const DStarKey& b) { return !(b < a); }
 };
 
+// An edge cost the graph hands over: a double, or an object priced on demand.
+inline double edgeLowerBound(double c) { return c; }
+inline double edgeCost(double c) { return c; }
+template <class Edge>
+double edgeLowerBound(const Edge& e) {
+  return e.lowerBound();
+}
+template <class Edge>
+double edgeCost(const Edge& e) {
+  return e.value();
+}
+
 // The optimised D* Lite of Koenig & Likhachev (2002, Fig. 4) with the k_m key modifier for a
 // moving start, generic over the graph. The search runs backwards from a set of goal vertices,
 // each with a terminal cost (rhs(goal) = terminal: a goal absorbs, the search never continues
@@ -29,9 +41,15 @@ struct DStarKey {
 // Graph requirements (vertices are dense ids 0 .. vertexCount() - 1, which may grow while the
 // search runs; edge costs may be +inf):
 //   std::size_t vertexCount() const;
-//   template <class F> void forEachSuccessor(Vertex u, F&& f);    // f(Vertex v, double c(u, v))
-//   template <class F> void forEachPredecessor(Vertex v, F&& f);  // f(Vertex u, double c(u, v))
+//   template <class F> void forEachSuccessor(Vertex u, F&& f);    // f(Vertex v, Cost c(u, v))
+//   template <class F> void forEachPredecessor(Vertex v, F&& f);  // f(Vertex u, Cost c(u, v))
 //   double heuristic(Vertex a, Vertex b) const;  // consistent lower bound of the a-b distance
+// Cost is a double, or an edge priced on demand (edgeCost above): a graph whose edge costs
+// are expensive (J(e) on the lattice) passes `lowerBound()` (<= the cost, map-independent) and
+// `value()` (prices the edge), and the search prices only the edges whose lower bound does not
+// already show they cannot lower an rhs. Unpriced edges keep lowerBound + g(v) >= rhs(u) for
+// every non-goal u (each change of g(v) or rise of rhs(u) walks the edge again), so an edge
+// never priced needs no update when its cost changes.
 // The iteration functions must be re-entrant: an rhs recomputation walks successors from inside a
 // predecessor walk. A graph with self-loops is not supported.
 //
@@ -121,9 +139,11 @@ class DStarLite {
     while (!nodes_[path.back()].goal) {
       Vertex best = path.back();
       double best_cost = kInf;
-      graph_->forEachSuccessor(path.back(), [&](Vertex v, double c) {
+      graph_->forEachSuccessor(path.back(), [&](Vertex v, const auto& c) {
         ensure(v);
-        if (c + nodes_[v].g < best_cost) best_cost = c + nodes_[v].g, best = v;
+        const double gv = nodes_[v].g;
+        if (!(edgeLowerBound(c) + gv < best_cost)) return;
+        if (const double cv = edgeCost(c); cv + gv < best_cost) best_cost = cv + gv, best = v;
       });
       if (best_cost == kInf || path.size() > limit) return {};
       path.push_back(best);
@@ -152,9 +172,10 @@ class DStarLite {
   double recomputeRhs(Vertex v) {
     if (isGoal(v)) return nodes_[v].terminal;
     double best = kInf;
-    graph_->forEachSuccessor(v, [&](Vertex s, double c) {
+    graph_->forEachSuccessor(v, [&](Vertex s, const auto& c) {
       ensure(s);
-      best = std::min(best, c + nodes_[s].g);
+      const double gs = nodes_[s].g;
+      if (edgeLowerBound(c) + gs < best) best = std::min(best, edgeCost(c) + gs);
     });
     return best;
   }
@@ -218,9 +239,10 @@ class DStarLite {
     queue_.erase(nodes_[u].handle);
     nodes_[u].queued = false;
     const double gu = nodes_[u].g;
-    graph_->forEachPredecessor(u, [&](Vertex s, double c) {
+    graph_->forEachPredecessor(u, [&](Vertex s, const auto& c) {
       ensure(s);
-      if (!nodes_[s].goal) nodes_[s].rhs = std::min(nodes_[s].rhs, c + gu);
+      if (!nodes_[s].goal && edgeLowerBound(c) + gu < nodes_[s].rhs)
+        nodes_[s].rhs = std::min(nodes_[s].rhs, edgeCost(c) + gu);
       updateVertex(s);
     });
   }
@@ -229,9 +251,13 @@ class DStarLite {
     ++expansions_;
     const double g_old = nodes_[u].g;
     nodes_[u].g = kInf;
-    graph_->forEachPredecessor(u, [&](Vertex s, double c) {
+    graph_->forEachPredecessor(u, [&](Vertex s, const auto& c) {
       ensure(s);
-      if (!nodes_[s].goal && nodes_[s].rhs == c + g_old) nodes_[s].rhs = recomputeRhs(s);
+      // c + g_old >= lowerBound + g_old (rounding is monotone): rhs(s) came from this edge only
+      // if the bound does not exceed it.
+      if (!nodes_[s].goal && edgeLowerBound(c) + g_old <= nodes_[s].rhs &&
+          nodes_[s].rhs == edgeCost(c) + g_old)
+        nodes_[s].rhs = recomputeRhs(s);
       updateVertex(s);
     });
     // u itself: without self-loops rhs(u) does not depend on g(u); it is inconsistent now.
