@@ -11,14 +11,13 @@
 #include "tp/config/schema_validation.hpp"
 #include "tp/config/yaml_source.hpp"
 #include "tp/io/map_source.hpp"
+#include "tp/params/exact_integer.hpp"
 
 namespace tp::bench {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kMaxSeed = 9007199254740992.0;  // 2^53: seeds stay exact as YAML numbers
 
 std::string positionOf(const ParamValues& v, const std::string& key) {
   const std::string s = v.where(key).str();
@@ -30,7 +29,7 @@ std::string positionOf(const ParamValues& v, const std::string& key) {
 const ParamSchema& MapsSpec::schema() {
   static const ParamSchema s{
       integerParam("count", 50, 1, 1e6, "number of maps"),
-      integerParam("seed", 1, 0, kMaxSeed - 1e6, "map i is generated from seed + i"),
+      integerParam("seed", 1, 0, kMaxExactInteger - 1e6, "map i is generated from seed + i"),
       integerParam("cells_x", 1024, 8, 32768, "map width in cells (east)"),
       integerParam("cells_y", 1024, 8, 32768, "map height in cells (north)"),
       numberParam("resolution_m", 0.1, "m", 1e-3, 1e3, "cell size"),

@@ -14,6 +14,8 @@ Rgb viridis(double t);
 // grey (grey means unknown here), then his "muted" scheme; repeating after 14 classes.
 Rgb categoryColour(int index);
 
+inline constexpr Rgb kInk{0.1, 0.1, 0.1};  // text, axes and frames of every figure
+
 // Fixed colours for cells a colour scale cannot show.
 inline constexpr Rgb kUnknownColour{0.62, 0.62, 0.62};  // NaN: unknown
 inline constexpr Rgb kObstacleColour{0.0, 0.0, 0.0};    // +inf: obstacle

@@ -8,10 +8,9 @@ namespace tp::hosts {
 
 namespace {
 
-constexpr double kMargin = 16, kGap = 28, kTitle = 30, kFormula = 22, kPanelTitle = 24;
+constexpr double kGap = 28, kFormula = 22, kPanelTitle = 24;
 constexpr double kBarGap = 10, kBar = 14, kBarText = 40, kLegend = 66, kNote = 24;
 constexpr int kPanelMaxSide = 560, kPanelMinWidth = 300;
-constexpr Rgb kInk{0.1, 0.1, 0.1};
 
 struct Layout {
   PixelSize raster;
@@ -24,10 +23,10 @@ Layout layoutFor(int nx, int ny) {
   Layout l;
   l.raster = rasterPixelSize(nx, ny, kPanelMaxSide);
   l.panel_w = std::max(l.raster.width, kPanelMinWidth);
-  l.panels_y = kMargin + kTitle + kFormula;
+  l.panels_y = kPageMargin + kTitleHeight + kFormula;
   const double h = l.panels_y + kPanelTitle + l.raster.height + kBarGap + kBar + kBarText +
-                   kLegend + kNote + kMargin / 2;
-  l.image = {int(2 * kMargin + 3 * l.panel_w + 2 * kGap), int(h)};
+                   kLegend + kNote + kPageMargin / 2;
+  l.image = {int(2 * kPageMargin + 3 * l.panel_w + 2 * kGap), int(h)};
   return l;
 }
 
@@ -73,12 +72,13 @@ void writeFusionFigure(const TerrainMap& map, const FusionFigure& f,
   cairo_t* cr = c.get();
   fillBackground(cr);
   setColour(cr, kInk);
-  drawFittedText(cr, kMargin, kMargin + 18,
+  drawFittedText(cr, kPageMargin, kPageMargin + 18,
                  "Cost map construction: soil and slope fuse into C_total",
-                 l.image.width - 2 * kMargin, 18, true);
-  drawFittedText(cr, kMargin, kMargin + kTitle + 14, f.formula, l.image.width - 2 * kMargin, 14);
+                 l.image.width - 2 * kPageMargin, 18, true);
+  drawFittedText(cr, kPageMargin, kPageMargin + kTitleHeight + 14, f.formula,
+                 l.image.width - 2 * kPageMargin, 14);
 
-  const double x0 = kMargin, dx = l.panel_w + kGap;
+  const double x0 = kPageMargin, dx = l.panel_w + kGap;
   drawPanel(cr, map, f.soil_layer, "(a) soil cost " + f.soil_layer, l, x0);
   drawPanel(cr, map, f.slope_layer, "(b) slope cost " + f.slope_layer, l, x0 + dx);
   const double x2 = x0 + 2 * dx;
@@ -94,8 +94,8 @@ void writeFusionFigure(const TerrainMap& map, const FusionFigure& f,
               {{1, 1, 1}, "lethal: C_total ≥ C_high or a term's hard limit", true},
               {kUnknownColour, "unknown"}});
   setColour(cr, kInk);
-  drawFittedText(cr, kMargin, l.image.height - kMargin / 2 - 8, f.note, l.image.width - 2 * kMargin,
-                 12);
+  drawFittedText(cr, kPageMargin, l.image.height - kPageMargin / 2 - 8, f.note,
+                 l.image.width - 2 * kPageMargin, 12);
   writePng(surface.get(), file);
 }
 

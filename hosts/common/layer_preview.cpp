@@ -10,9 +10,8 @@ namespace tp::hosts {
 
 namespace {
 
-constexpr double kMargin = 16, kTitle = 30, kSideWidth = 200, kFooter = 26;
+constexpr double kSideWidth = 200, kFooter = 26;
 constexpr double kMinContentHeight = 240;  // room for a readable colour bar and its label
-constexpr Rgb kInk{0.1, 0.1, 0.1};
 
 // "64 x 48 cells of 1 m, 4 px per cell" and the like.
 std::string geometryNote(const GridGeometry& g, PixelSize raster) {
@@ -43,7 +42,8 @@ Canvas startPreview(const PreviewLayout& l, const std::string& title, const Grid
   c.cr = makeContext(c.surface.get());
   fillBackground(c.cr.get());
   setColour(c.cr.get(), kInk);
-  drawFittedText(c.cr.get(), kMargin, kMargin + 17, title, l.image.width - 2 * kMargin, 17, true);
+  drawFittedText(c.cr.get(), kPageMargin, kPageMargin + 17, title, l.image.width - 2 * kPageMargin,
+                 17, true);
   setFont(c.cr.get(), 12);
   drawText(c.cr.get(), l.footer.x, l.footer.y + 16, geometryNote(g, l.raster));
   return c;
@@ -55,10 +55,12 @@ PreviewLayout previewLayout(int nx, int ny) {
   PreviewLayout l;
   l.raster = rasterPixelSize(nx, ny);
   const double content = std::max<double>(l.raster.height, kMinContentHeight);
-  l.raster_box = {kMargin, kMargin + kTitle, double(l.raster.width), double(l.raster.height)};
-  l.side = {l.raster_box.x + l.raster.width + kMargin, l.raster_box.y, kSideWidth, content};
-  l.footer = {kMargin, l.raster_box.y + content + 4, l.side.x + kSideWidth - kMargin, kFooter};
-  l.image = {int(l.side.x + kSideWidth + kMargin), int(l.footer.y + kFooter + kMargin / 2)};
+  l.raster_box = {kPageMargin, kPageMargin + kTitleHeight, double(l.raster.width),
+                  double(l.raster.height)};
+  l.side = {l.raster_box.x + l.raster.width + kPageMargin, l.raster_box.y, kSideWidth, content};
+  l.footer = {kPageMargin, l.raster_box.y + content + 4, l.side.x + kSideWidth - kPageMargin,
+              kFooter};
+  l.image = {int(l.side.x + kSideWidth + kPageMargin), int(l.footer.y + kFooter + kPageMargin / 2)};
   return l;
 }
 

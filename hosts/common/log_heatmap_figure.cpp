@@ -10,7 +10,6 @@ namespace tp::hosts {
 
 namespace {
 
-constexpr Rgb kInk{0.1, 0.1, 0.1};
 constexpr Box kPlot{110, 92, kLogHeatMapPlotSize.width, kLogHeatMapPlotSize.height};
 constexpr double kTick = 6, kMinorTick = 3;
 

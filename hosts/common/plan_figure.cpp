@@ -15,9 +15,8 @@ namespace tp::hosts {
 
 namespace {
 
-constexpr Rgb kInk{0.1, 0.1, 0.1}, kTree{1.0, 1.0, 1.0}, kPath{0.86, 0.1, 0.12},
-    kStart{0.1, 0.75, 0.25}, kGoal{1.0, 0.55, 0.0}, kSuperseded{0.55, 0.8, 1.0},
-    kDriven{1.0, 1.0, 1.0};
+constexpr Rgb kTree{1.0, 1.0, 1.0}, kPath{0.86, 0.1, 0.12}, kStart{0.1, 0.75, 0.25},
+    kGoal{1.0, 0.55, 0.0}, kSuperseded{0.55, 0.8, 1.0}, kDriven{1.0, 1.0, 1.0};
 
 // World metres to pixels of the raster box, north up.
 struct WorldToPixels {

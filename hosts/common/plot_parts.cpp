@@ -8,7 +8,6 @@ namespace tp::hosts {
 
 namespace {
 
-constexpr Rgb kInk{0.1, 0.1, 0.1};
 constexpr int kHatchTile = 8;  // px between stripes (along x)
 
 // A repeating tile with one diagonal stripe; the corner pieces make neighbouring tiles join.

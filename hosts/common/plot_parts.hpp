@@ -16,6 +16,9 @@ struct Box {
   double x = 0, y = 0, w = 0, h = 0;
 };
 
+// The page of a figure: its margin and the height of its title line, in pixels.
+inline constexpr double kPageMargin = 16, kTitleHeight = 30;
+
 enum class Align { left, centre, right };
 
 void setFont(cairo_t* cr, double size, bool bold = false);

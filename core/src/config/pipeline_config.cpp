@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tp/config/schema_validation.hpp"
+#include "tp/params/exact_integer.hpp"
 
 namespace tp {
 
@@ -16,7 +17,7 @@ const ParamSchema& topLevelSchema() {
   static const ParamSchema s{
       stringListParam("plugin_dirs", std::vector<std::string>{},
                       "extra plugin directories, searched after the defaults"),
-      integerParam("seed", 1, 0, 9007199254740992.0, "seed of every random choice in the run"),
+      integerParam("seed", 1, 0, kMaxExactInteger, "seed of every random choice in the run"),
       numberListParam("start", std::vector<double>{}, "m, m, rad", std::nullopt, -kMaxPoseMagnitude,
                       kMaxPoseMagnitude, "start pose [x, y, yaw]"),
       numberListParam("goal", std::vector<double>{}, "m, m, rad", std::nullopt, -kMaxPoseMagnitude,

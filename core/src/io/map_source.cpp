@@ -6,14 +6,12 @@
 #include "tp/io/occupancy_map_io.hpp"
 #include "tp/io/raster_resample.hpp"
 #include "tp/io/synthetic_terrain.hpp"
+#include "tp/params/exact_integer.hpp"
 
 namespace tp {
 namespace fs = std::filesystem;
 
 namespace {
-
-// 2^53: every integer up to it survives a trip through a YAML double.
-constexpr double kMaxSeed = 9007199254740992.0;
 
 fs::path resolve(const fs::path& base_dir, const std::string& name) {
   const fs::path p(name);
@@ -41,7 +39,7 @@ ParamSchema syntheticSchema() {
       numberParam("resolution_m", d.resolution_m, "m", 1e-3, 1e3, "cell size"),
       numberListParam("origin", std::vector<double>{0.0, 0.0}, "m", 2, std::nullopt, std::nullopt,
                       "world (x, y) of the lower-left corner"),
-      integerParam("seed", -1, -1, kMaxSeed, "random seed; -1 uses the run's seed"),
+      integerParam("seed", -1, -1, kMaxExactInteger, "random seed; -1 uses the run's seed"),
       integerParam("octaves", d.octaves, 1, 16, "Perlin octaves summed for the elevation"),
       numberParam("persistence", d.persistence, "1", 0.01, 1.0,
                   "amplitude ratio of successive octaves"),

@@ -7,12 +7,11 @@
 #include "grid_components.hpp"
 #include "sim_random.hpp"
 #include "tp/diagnostics.hpp"
+#include "tp/params/exact_integer.hpp"
 
 namespace tp::sim {
 
 namespace {
-
-constexpr double kMaxSeed = 9007199254740992.0;  // 2^53, exact in a YAML double
 
 // The block side in cells; the survey resolution must be a whole number of cells.
 int blockCells(double resolution_m, const GridGeometry& g) {
@@ -140,7 +139,7 @@ const ParamSchema& PriorParams::schema() {
                   "this size (a whole number of cells)"),
       numberParam("obstacle_fraction", d.obstacle_fraction, "1", 0.0, 1.0,
                   "share of the true obstacles (whole ones, chosen at random) the prior shows"),
-      integerParam("seed", d.seed, -1, kMaxSeed, "random seed; -1 uses the run's seed"),
+      integerParam("seed", d.seed, -1, kMaxExactInteger, "random seed; -1 uses the run's seed"),
   };
   return s;
 }

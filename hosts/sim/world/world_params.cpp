@@ -1,15 +1,9 @@
 #include "world_params.hpp"
 
 #include "tp/diagnostics.hpp"
+#include "tp/params/exact_integer.hpp"
 
 namespace tp::sim {
-
-namespace {
-
-// 2^53: every integer up to it survives a trip through a YAML double.
-constexpr double kMaxSeed = 9007199254740992.0;
-
-}  // namespace
 
 const ParamSchema& WorldParams::schema() {
   const WorldParams d;
@@ -22,7 +16,7 @@ const ParamSchema& WorldParams::schema() {
                       "1", 3, 0.0, 0.99,
                       "[k_c, k_phi, n] relative half-widths of the box the true soil parameters "
                       "of each patch are drawn from, uniformly"),
-      integerParam("seed", d.seed, -1, kMaxSeed, "random seed; -1 uses the run's seed"),
+      integerParam("seed", d.seed, -1, kMaxExactInteger, "random seed; -1 uses the run's seed"),
       numberParam("obstacle_height_m", d.obstacle_height_m, "m", 0.0, 100.0,
                   "height of the occupied cells of a map that has no obstacle_height layer"),
   };
