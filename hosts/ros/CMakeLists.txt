@@ -1,6 +1,7 @@
 # The RGator host's ROS 1 side (issue 9, an optional component: cmake/Ros1.cmake): PointCloud2,
 # Odometry and PoseStamped into a replay log, the rosbag reader and writer, and the live node.
-add_library(tp_ros1 STATIC point_cloud2_scan.cpp ros_messages.cpp ros_inputs.cpp rosbag_gate.cpp rosbag_log.cpp
+add_library(tp_ros1 STATIC point_cloud2_scan.cpp point_cloud2_gate.cpp ros_messages.cpp ros_inputs.cpp
+            rosbag_gate.cpp rosbag_log.cpp
             ros_node.cpp history_window.cpp
             ros_host.cpp)
 target_include_directories(tp_ros1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,7 +6,10 @@
 #include <rosbag/view.h>
 #include <limits>
 #include <memory>
+#include <type_traits>
+#include <vector>
 
+#include "point_cloud2_gate.hpp"
 #include "point_cloud2_scan.hpp"
 #include "pose_interpolation.hpp"
 #include "ros_inputs.hpp"
@@ -20,18 +23,34 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::string messageAt(const rosbag::MessageInstance& m, const fs::path& bag) {
+  return bag.string() + ": " + m.getTopic() + " at bag time " +
+         std::to_string(m.getTime().toSec()) + " s";
+}
+
+// roscpp sizes a message's vectors from their count prefixes before reading them: a cloud's
+// bytes are vetted first (Odometry and PoseStamped hold no vector).
+void vetCloud(const rosbag::MessageInstance& m, const fs::path& bag) {
+  std::vector<std::uint8_t> raw(m.size());
+  ros::serialization::OStream out(raw.data(), std::uint32_t(raw.size()));
+  m.write(out);
+  checkSerializedPointCloud2(raw.data(), raw.size(), messageAt(m, bag));
+}
+
 template <typename M>
 boost::shared_ptr<M> instance(const rosbag::MessageInstance& m, const fs::path& bag) {
-  boost::shared_ptr<M> msg;
-  try {
-    msg = m.instantiate<M>();
-  } catch (const std::exception& e) {
-    throw InputError(bag.string() + ": " + m.getTopic() + " at bag time " +
-                     std::to_string(m.getTime().toSec()) + " s cannot be read: " + e.what());
-  }
-  if (!msg)
+  if (!m.isType<M>())
     throw InputError(bag.string() + ": topic " + m.getTopic() + " holds " + m.getDataType() +
                      ", not " + ros::message_traits::datatype<M>());
+  boost::shared_ptr<M> msg;
+  try {
+    if constexpr (std::is_same_v<M, sensor_msgs::PointCloud2>) vetCloud(m, bag);
+    msg = m.instantiate<M>();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(messageAt(m, bag) + " cannot be read: " + e.what());
+  }
   return msg;
 }
 

@@ -7,6 +7,7 @@
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <fstream>
+#include <map>
 
 #include "replay_log.hpp"
 #include "rosbag_log.hpp"
@@ -165,18 +166,24 @@ TEST(RosbagLog, OdometryThatGoesBackInTimeIsRefusedWithItsIndexAndStamp) {
   expectBagError(path, rgator::RosParams{}, "/odom #2 (stamp 1.05 s): the stamp does not increase");
 }
 
-// The rosbag fuzzer's finding: a connection record whose header length says ~4 GB; librosbag
-// allocated it. The gate refuses it before librosbag reads a byte.
+// The rosbag fuzzer's findings: a connection record whose header length says ~4 GB (librosbag
+// allocated it), and a cloud whose `fields` count does (roscpp allocated it). Each is refused
+// before the library that would allocate reads it.
 TEST(RosbagLog, TheFuzzersFindingsAreRefusedBeforeLibrosbagReadsThem) {
   const fs::path dir = fs::path(tp::test::sourceDir()) / "tests" / "fuzz" / "regressions";
+  const std::map<std::string, std::string> findings{
+      {"rosbag_oom_connection_header.bag", "not a well-formed rosbag 2.0 file"},
+      {"rosbag_cloud_fields_count.bag", "a corrupt sensor_msgs/PointCloud2"}};
   int seen = 0;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    if (e.path().filename().string().rfind("rosbag_", 0) != 0) continue;
-    SCOPED_TRACE(e.path().string());
-    expectBagError(e.path(), exactPoses(), "not a well-formed rosbag 2.0 file");
+    const std::string name = e.path().filename().string();
+    if (name.rfind("rosbag_", 0) != 0) continue;
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(findings.count(name)) << "a regression without its expected error";
+    expectBagError(e.path(), exactPoses(), findings.at(name));
     ++seen;
   }
-  EXPECT_GE(seen, 1);
+  EXPECT_EQ(seen, int(findings.size()));
 }
 
 // A compressed chunk that says it unpacks to 1 GiB: refused by its size, not allocated.
