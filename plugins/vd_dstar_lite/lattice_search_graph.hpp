@@ -68,7 +68,8 @@ class LatticeSearchGraph {
   double heuristic(Vertex a, Vertex b) const;
 
   // A cached edge (state s, primitive p) as OnMapUpdate sees it; nullopt when s is unknown or
-  // the edge was never read (nothing depends on it then: its first read evaluates it afresh).
+  // the edge was never priced (nothing depends on its cost then: an unpriced edge holds no rhs,
+  // tp/search/dstar_lite.hpp; its first pricing reads the map as it is).
   struct CachedEdge {
     Vertex u, v;
     std::size_t at;  // slot of the cache
