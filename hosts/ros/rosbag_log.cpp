@@ -4,6 +4,7 @@
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <boost/make_shared.hpp>
 #include <limits>
 #include <memory>
 #include <type_traits>
@@ -29,12 +30,18 @@ std::string messageAt(const rosbag::MessageInstance& m, const fs::path& bag) {
 }
 
 // roscpp sizes a message's vectors from their count prefixes before reading them: a cloud's
-// bytes are vetted first (Odometry and PoseStamped hold no vector).
-void vetCloud(const rosbag::MessageInstance& m, const fs::path& bag) {
+// bytes are vetted first, then deserialized from the same buffer (Odometry and PoseStamped hold
+// no vector).
+boost::shared_ptr<sensor_msgs::PointCloud2> vettedCloud(const rosbag::MessageInstance& m,
+                                                        const fs::path& bag) {
   std::vector<std::uint8_t> raw(m.size());
   ros::serialization::OStream out(raw.data(), std::uint32_t(raw.size()));
   m.write(out);
   checkSerializedPointCloud2(raw.data(), raw.size(), messageAt(m, bag));
+  auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();
+  ros::serialization::IStream in(raw.data(), std::uint32_t(raw.size()));
+  ros::serialization::deserialize(in, *cloud);
+  return cloud;
 }
 
 template <typename M>
@@ -42,16 +49,16 @@ boost::shared_ptr<M> instance(const rosbag::MessageInstance& m, const fs::path& 
   if (!m.isType<M>())
     throw InputError(bag.string() + ": topic " + m.getTopic() + " holds " + m.getDataType() +
                      ", not " + ros::message_traits::datatype<M>());
-  boost::shared_ptr<M> msg;
   try {
-    if constexpr (std::is_same_v<M, sensor_msgs::PointCloud2>) vetCloud(m, bag);
-    msg = m.instantiate<M>();
+    if constexpr (std::is_same_v<M, sensor_msgs::PointCloud2>)
+      return vettedCloud(m, bag);
+    else
+      return m.instantiate<M>();
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
     throw InputError(messageAt(m, bag) + " cannot be read: " + e.what());
   }
-  return msg;
 }
 
 void take(const std::string& refused, const fs::path& bag) {
