@@ -12,9 +12,12 @@ ctest --test-dir "$root/build" -j "$jobs" --output-on-failure
 
 if [ "${1:-}" != "--no-sanitize" ]; then
   # -g1 (line tables) is enough for sanitizer reports and compiles ~30 % faster than -g.
-  # Bench programs are not run by the tests; skip them in the sanitizer build.
+  # Bench programs are not run by the tests; skip them in the sanitizer build. A unity build
+  # (8 sources a compiler run) halves the sanitizer tree's build: the instrumented code of the
+  # shared templates (JSON, CLI11, Eigen) is generated once per batch instead of once per
+  # source. The Release tree stays one source a run, so a missing #include still fails there.
   "$root/scripts/setup.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTP_SANITIZE=ON \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DTP_BUILD_BENCH=OFF
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DTP_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON
   # The 100 m default-scenario trial runs in the Release pass only: under the sanitizers it
   # takes ~7 minutes, and every part it drives is tested under them on its own. So do the ROS
   # tests that first drive the simulator over the boulder world (~45 s a test process under

@@ -1,5 +1,6 @@
 #include "tp/diagnostics.hpp"
 
+#include <cstdio>
 #include <sstream>
 
 namespace tp {
@@ -25,6 +26,18 @@ std::string Diagnostics::str() const {
   std::ostringstream out;
   for (std::size_t i = 0; i < errors_.size(); ++i) out << (i ? "\n" : "") << errors_[i].str();
   return out.str();
+}
+
+std::string messageNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string joinedNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s.empty() ? "none" : s;
 }
 
 void Diagnostics::throwIfAny() const {

@@ -3,25 +3,23 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "exact_number.hpp"
+
 namespace tp::bench {
 
-namespace {
+using hosts::exactNumber;
 
-std::string exact(double d) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", d);
-  return buf;
-}
+namespace {
 
 std::string valueText(const ParamValue& v) {
   struct Visitor {
     std::string operator()(bool b) const { return b ? "true" : "false"; }
     std::string operator()(std::int64_t i) const { return std::to_string(i); }
-    std::string operator()(double d) const { return exact(d); }
+    std::string operator()(double d) const { return exactNumber(d); }
     std::string operator()(const std::string& s) const { return "'" + s + "'"; }
     std::string operator()(const std::vector<double>& l) const {
       std::string s;
-      for (double d : l) s += (s.empty() ? "" : ",") + exact(d);
+      for (double d : l) s += (s.empty() ? "" : ",") + exactNumber(d);
       return "[" + s + "]";
     }
     std::string operator()(const std::vector<std::string>& l) const {
@@ -41,14 +39,14 @@ std::string valueText(const ParamValue& v) {
 std::string slotText(const PluginSlot& s, const std::string& prefix) {
   std::string t = prefix + ".type=" + s.type + "\n" + prefix + ".name=" + s.name + "\n";
   if (s.kind == PluginKind::cost_term) {
-    t += prefix + ".weight=" + exact(s.weight) + "\n";
-    if (s.fuse_weight) t += prefix + ".fuse_weight=" + exact(*s.fuse_weight) + "\n";
+    t += prefix + ".weight=" + exactNumber(s.weight) + "\n";
+    if (s.fuse_weight) t += prefix + ".fuse_weight=" + exactNumber(*s.fuse_weight) + "\n";
   }
   return t + canonicalText(s.params, prefix);
 }
 
 std::string poseText(const std::optional<Pose2>& p) {
-  return p ? exact(p->x) + "," + exact(p->y) + "," + exact(p->yaw) : "none";
+  return p ? exactNumber(p->x) + "," + exactNumber(p->y) + "," + exactNumber(p->yaw) : "none";
 }
 
 }  // namespace

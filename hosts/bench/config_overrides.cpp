@@ -4,22 +4,17 @@
 
 #include "sim_settings.hpp"
 #include "tp/config/schema_validation.hpp"
+#include "tp/diagnostics.hpp"
 
 namespace tp::bench {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s.empty() ? "none" : s;
-}
-
 void unknownKey(const YamlEntry& e, const std::string& section, std::vector<std::string> known,
                 Diagnostics& diags) {
   std::string msg = section + ": unknown key '" + e.key + "'";
   const std::string near = closestMatch(e.key, known);
-  msg += near.empty() ? " (known: " + joined(known) + ")" : "; did you mean '" + near + "'?";
+  msg += near.empty() ? " (known: " + joinedNames(known) + ")" : "; did you mean '" + near + "'?";
   diags.error(e.key_mark, msg);
 }
 

@@ -2,22 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <map>
 
+#include "exact_number.hpp"
+
 namespace tp::bench {
+
+using hosts::exactNumber;
 
 namespace {
 
-std::string exact(double d) {
-  if (!std::isfinite(d)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", d);
-  return buf;
-}
+// OMPL's benchmark log reads an empty field as "no value".
+std::string finiteOrEmpty(double d) { return std::isfinite(d) ? exactNumber(d) : ""; }
 
-std::string exact(const std::optional<double>& d) { return d ? exact(*d) : ""; }
+std::string finiteOrEmpty(const std::optional<double>& d) { return d ? finiteOrEmpty(*d) : ""; }
 
 int statusIndex(const std::string& outcome) {
   const auto& v = omplStatusValues();
@@ -30,21 +29,22 @@ using Property = std::pair<std::string, std::function<std::string(const TrialRow
 std::vector<Property> runProperties() {
   std::vector<Property> p{
       {"time REAL",
-       [](const TrialRow& r) { return r.ran() ? exact(r.planning_cpu_ms / 1e3) : ""; }},
+       [](const TrialRow& r) { return r.ran() ? finiteOrEmpty(r.planning_cpu_ms / 1e3) : ""; }},
       {"solved BOOLEAN", [](const TrialRow& r) { return std::string(r.success() ? "1" : "0"); }},
       {"solution length REAL",
-       [](const TrialRow& r) { return r.ran() ? exact(r.path_length_m) : ""; }},
+       [](const TrialRow& r) { return r.ran() ? finiteOrEmpty(r.path_length_m) : ""; }},
       {"status ENUM", [](const TrialRow& r) { return std::to_string(statusIndex(r.outcome)); }},
-      {"path cost REAL", [](const TrialRow& r) { return exact(r.path_cost); }},
-      {"oracle cost REAL", [](const TrialRow& r) { return exact(r.oracle_cost); }},
-      {"cost ratio REAL", [](const TrialRow& r) { return exact(r.costRatio()); }},
+      {"path cost REAL", [](const TrialRow& r) { return finiteOrEmpty(r.path_cost); }},
+      {"oracle cost REAL", [](const TrialRow& r) { return finiteOrEmpty(r.oracle_cost); }},
+      {"cost ratio REAL", [](const TrialRow& r) { return finiteOrEmpty(r.costRatio()); }},
       {"feasible BOOLEAN",
        [](const TrialRow& r) { return r.feasible ? std::string(*r.feasible ? "1" : "0") : ""; }},
       {"repairs INTEGER", [](const TrialRow& r) { return std::to_string(r.repairs); }},
       {"reseeds INTEGER", [](const TrialRow& r) { return std::to_string(r.reseeds); }},
-      {"tick p99 REAL", [](const TrialRow& r) { return r.ran() ? exact(r.tick_p99_ms) : ""; }},
-      {"sim time REAL", [](const TrialRow& r) { return exact(r.sim_time_s); }},
-      {"wall time REAL", [](const TrialRow& r) { return exact(r.wall_time_s); }},
+      {"tick p99 REAL",
+       [](const TrialRow& r) { return r.ran() ? finiteOrEmpty(r.tick_p99_ms) : ""; }},
+      {"sim time REAL", [](const TrialRow& r) { return finiteOrEmpty(r.sim_time_s); }},
+      {"wall time REAL", [](const TrialRow& r) { return finiteOrEmpty(r.wall_time_s); }},
       {"map INTEGER", [](const TrialRow& r) { return std::to_string(r.map); }},
       {"map seed INTEGER", [](const TrialRow& r) { return std::to_string(r.map_seed); }},
       {"pair INTEGER", [](const TrialRow& r) { return std::to_string(r.pair); }},

@@ -1,13 +1,15 @@
 #include "trial_row.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 #include <set>
 
+#include "exact_number.hpp"
 #include "sample_stats.hpp"
 
 namespace tp::bench {
+
+using hosts::exactNumber;
 
 using nlohmann::json;
 
@@ -146,14 +148,6 @@ TrialRow failedRow(const TrialSpec& t, const std::string& planner, const std::st
 
 namespace {
 
-std::string exact(double d) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", d);
-  return buf;
-}
-
-std::string exact(const std::optional<double>& d) { return d ? exact(*d) : ""; }
-
 std::string quoted(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
@@ -172,14 +166,16 @@ std::string csvHeader() {
 std::string csvLine(const TrialRow& r) {
   const std::string feasible = r.feasible ? (*r.feasible ? "true" : "false") : "";
   return std::to_string(r.trial) + "," + std::to_string(r.map) + "," + std::to_string(r.map_seed) +
-         "," + exact(r.obstacle_density) + "," + std::to_string(r.pair) + "," + quoted(r.planner) +
-         "," + std::to_string(r.run_seed) + "," + exact(r.start.x) + "," + exact(r.start.y) + "," +
-         exact(r.start.yaw) + "," + exact(r.goal.x) + "," + exact(r.goal.y) + "," +
-         exact(r.goal.yaw) + "," + r.outcome + "," + quoted(r.failure_reason) + "," +
-         exact(r.path_length_m) + "," + exact(r.path_cost) + "," + exact(r.planning_cpu_ms) + "," +
-         std::to_string(r.repairs) + "," + std::to_string(r.reseeds) + "," + exact(r.tick_p99_ms) +
-         "," + exact(r.oracle_cost) + "," + feasible + "," + exact(r.costRatio()) + "," +
-         exact(r.sim_time_s) + "," + exact(r.wall_time_s) + "\n";
+         "," + exactNumber(r.obstacle_density) + "," + std::to_string(r.pair) + "," +
+         quoted(r.planner) + "," + std::to_string(r.run_seed) + "," + exactNumber(r.start.x) + "," +
+         exactNumber(r.start.y) + "," + exactNumber(r.start.yaw) + "," + exactNumber(r.goal.x) +
+         "," + exactNumber(r.goal.y) + "," + exactNumber(r.goal.yaw) + "," + r.outcome + "," +
+         quoted(r.failure_reason) + "," + exactNumber(r.path_length_m) + "," +
+         exactNumber(r.path_cost) + "," + exactNumber(r.planning_cpu_ms) + "," +
+         std::to_string(r.repairs) + "," + std::to_string(r.reseeds) + "," +
+         exactNumber(r.tick_p99_ms) + "," + exactNumber(r.oracle_cost) + "," + feasible + "," +
+         exactNumber(r.costRatio()) + "," + exactNumber(r.sim_time_s) + "," +
+         exactNumber(r.wall_time_s) + "\n";
 }
 
 }  // namespace tp::bench

@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <functional>
-#include <sstream>
 
 #include "tp/diagnostics.hpp"
 
@@ -55,12 +54,6 @@ constexpr std::array kIntegers{
     IntegerField{"region_tile_cells", &MappingParams::region_tile_cells},
 };
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // "FILE:LINE:COLUMN: " where a parameter was written in a file, "" for a default or a struct
 // built in code.
 using Where = std::function<std::string(const std::string&)>;
@@ -68,7 +61,7 @@ std::string nowhere(const std::string&) { return {}; }
 
 [[noreturn]] void rejectAt(const Where& where, const std::string& name, double value,
                            const std::string& rule) {
-  throw InputError(where(name) + "mapping." + name + " = " + number(value) + ": " + rule);
+  throw InputError(where(name) + "mapping." + name + " = " + messageNumber(value) + ": " + rule);
 }
 
 void checkRange(const Where& where, const ParamSpec& spec, double value) {
@@ -84,16 +77,16 @@ void checkCrossFields(const MappingParams& p, const Where& where) {
   };
   if (p.max_range_m <= p.min_range_m)
     reject("max_range_m", p.max_range_m,
-           "must exceed mapping.min_range_m (" + number(p.min_range_m) + " m)");
+           "must exceed mapping.min_range_m (" + messageNumber(p.min_range_m) + " m)");
   if (p.clearing_range_m > p.max_range_m)
     reject("clearing_range_m", p.clearing_range_m,
-           "must not exceed mapping.max_range_m (" + number(p.max_range_m) + " m)");
+           "must not exceed mapping.max_range_m (" + messageNumber(p.max_range_m) + " m)");
   if (!(p.clamping_min < p.prob_miss && p.prob_miss < 0.5))
     reject("prob_miss", p.prob_miss,
-           "must be in (mapping.clamping_min = " + number(p.clamping_min) + ", 0.5)");
+           "must be in (mapping.clamping_min = " + messageNumber(p.clamping_min) + ", 0.5)");
   if (!(0.5 < p.prob_hit && p.prob_hit < p.clamping_max))
     reject("prob_hit", p.prob_hit,
-           "must be in (0.5, mapping.clamping_max = " + number(p.clamping_max) + ")");
+           "must be in (0.5, mapping.clamping_max = " + messageNumber(p.clamping_max) + ")");
   if (!(p.clamping_min < p.occupancy_threshold && p.occupancy_threshold < p.clamping_max))
     reject("occupancy_threshold", p.occupancy_threshold,
            "must lie between mapping.clamping_min and mapping.clamping_max");
@@ -101,13 +94,13 @@ void checkCrossFields(const MappingParams& p, const Where& where) {
   if (!(p.clamping_min <= p.clear_max_probability &&
         p.clear_max_probability < p.occupancy_threshold))
     reject("clear_max_probability", p.clear_max_probability,
-           "must be in [mapping.clamping_min = " + number(p.clamping_min) +
-               ", mapping.occupancy_threshold = " + number(p.occupancy_threshold) + ")");
+           "must be in [mapping.clamping_min = " + messageNumber(p.clamping_min) +
+               ", mapping.occupancy_threshold = " + messageNumber(p.occupancy_threshold) + ")");
   // The band must hold at least one voxel centre whatever the ground's offset in its voxel.
   if (p.obstacle_max_height_m - p.obstacle_min_height_m < p.octree_resolution_m)
     reject("obstacle_max_height_m", p.obstacle_max_height_m,
            "must exceed mapping.obstacle_min_height_m by at least mapping.octree_resolution_m (" +
-               number(p.octree_resolution_m) + " m)");
+               messageNumber(p.octree_resolution_m) + " m)");
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <sstream>
 
 #include "tp/diagnostics.hpp"
 #include "tp/plan/stopwatch.hpp"
@@ -15,12 +14,6 @@
 namespace tp::perception {
 
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 MappingParams validated(MappingParams p) {
   p.validate();
@@ -37,9 +30,9 @@ int cellsPerVoxel(const MappingParams& p, const GridGeometry& g) {
   const double ratio = p.octree_resolution_m / g.resolution();
   const int k = int(std::lround(ratio));
   if (k < 1 || std::abs(ratio - k) > 1e-6 * ratio)
-    throw InputError("mapping.octree_resolution_m = " + number(p.octree_resolution_m) +
+    throw InputError("mapping.octree_resolution_m = " + messageNumber(p.octree_resolution_m) +
                      " m: must be a whole multiple of the belief map's cell size (" +
-                     number(g.resolution()) + " m)");
+                     messageNumber(g.resolution()) + " m)");
   return k;
 }
 
@@ -80,19 +73,19 @@ TerrainMapper::TerrainMapper(TerrainMap& belief, MappingParams params)
       recheck_(columns_nx_, columns_ny_),
       considered_(columns_nx_, columns_ny_) {
   if (ground_.radiusCells() < 1)
-    throw InputError("mapping.ground_radius_m = " + number(params_.ground_radius_m) +
+    throw InputError("mapping.ground_radius_m = " + messageNumber(params_.ground_radius_m) +
                      " m: must be at least the belief map's cell size (" +
-                     number(local_.resolution()) + " m), or no neighbour is ever in reach");
+                     messageNumber(local_.resolution()) + " m), or no neighbour is ever in reach");
   const double spacing = params_.residual_spacing_m / local_.resolution();
   if (spacing < 1.0 - 1e-9 || std::abs(spacing - std::round(spacing)) > 1e-6 * spacing)
-    throw InputError("mapping.residual_spacing_m = " + number(params_.residual_spacing_m) +
+    throw InputError("mapping.residual_spacing_m = " + messageNumber(params_.residual_spacing_m) +
                      " m: must be a whole multiple of the belief map's cell size (" +
-                     number(local_.resolution()) + " m)");
+                     messageNumber(local_.resolution()) + " m)");
   const double side = std::max(local_.size().x(), local_.size().y());
   if (side + params_.max_range_m > octree_.extent())
-    throw InputError("mapping.octree_resolution_m = " + number(params_.octree_resolution_m) +
-                     " m: the octree's key space spans " + number(octree_.extent()) +
-                     " m, less than the map (" + number(side) + " m) plus max_range_m");
+    throw InputError("mapping.octree_resolution_m = " + messageNumber(params_.octree_resolution_m) +
+                     " m: the octree's key space spans " + messageNumber(octree_.extent()) +
+                     " m, less than the map (" + messageNumber(side) + " m) plus max_range_m");
   belief_.addFloatLayer(layers::kElevation);
   const FloatLayer& occupancy = belief_.addFloatLayer(layers::kOccupancy);
   for (int iy = 0; iy < local_.ny(); ++iy)

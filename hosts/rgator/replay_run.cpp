@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "tp/diagnostics.hpp"
@@ -16,12 +15,6 @@ namespace {
 
 // Inputs stamped up to a tick belong to it: a sensor stamps them at the tick's instant.
 constexpr double kStampSlack_s = 1e-9;
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // Drops the entries stamped before `t` from the front of a vector in time order; how many.
 template <class Stamped>
@@ -159,7 +152,7 @@ void ReplayRun::ingestUntil(double t) {
 
 void ReplayRun::ingestCloud(std::size_t i, double t) {
   const ReplayLog::Stamped& at = cloudAt(i);
-  const std::string where = at.name + " (t = " + num(at.stamp_s) + " s)";
+  const std::string where = at.name + " (t = " + messageNumber(at.stamp_s) + " s)";
   ++res_.clouds.delivered;
   const auto t0 = SteadyClock::now();
   CloudLoad c;
@@ -167,7 +160,8 @@ void ReplayRun::ingestCloud(std::size_t i, double t) {
     c = log_.load_cloud(i);
   } catch (const InputError& e) {  // the choice: skip it, say so, keep going (README.md)
     ++res_.clouds.bad;
-    event(t, "bad_cloud", std::string(e.what()) + " (t = " + num(at.stamp_s) + " s): skipped");
+    event(t, "bad_cloud",
+          std::string(e.what()) + " (t = " + messageNumber(at.stamp_s) + " s): skipped");
     return;
   }
   if (c.non_finite > 0) {
@@ -212,10 +206,11 @@ void ReplayRun::checkJump(const perception::LoggedPose& a, const perception::Log
   ++res_.pose_jumps;
   jump_pending_ = true;
   event(t, "pose_jump",
-        log_.poses_name + ": the pose at t = " + num(b.stamp_s) + " s is " + num(d) + " m and " +
-            num(turn) + " rad from the one at t = " + num(a.stamp_s) + " s (replay.pose_jump_m " +
-            num(s_.replay.pose_jump_m) + " m, pose_jump_rad " + num(s_.replay.pose_jump_rad) +
-            " rad): re-seeding from it");
+        log_.poses_name + ": the pose at t = " + messageNumber(b.stamp_s) + " s is " +
+            messageNumber(d) + " m and " + messageNumber(turn) +
+            " rad from the one at t = " + messageNumber(a.stamp_s) + " s (replay.pose_jump_m " +
+            messageNumber(s_.replay.pose_jump_m) + " m, pose_jump_rad " +
+            messageNumber(s_.replay.pose_jump_rad) + " rad): re-seeding from it");
 }
 
 bool ReplayRun::staleAt(double t) {
@@ -223,13 +218,13 @@ bool ReplayRun::staleAt(double t) {
   if (stale && !stale_) {
     ++res_.stale_stops;
     event(t, "stale_clouds",
-          "no usable cloud for " + num(t - last_cloud_s_) +
+          "no usable cloud for " + messageNumber(t - last_cloud_s_) +
               " s (last: " + (last_cloud_name_.empty() ? std::string("none") : last_cloud_name_) +
-              " at t = " + num(last_cloud_s_) + " s; replay.stale_cloud_timeout_s " +
-              num(s_.replay.stale_cloud_timeout_s) + " s): vehicle commanded to stop");
+              " at t = " + messageNumber(last_cloud_s_) + " s; replay.stale_cloud_timeout_s " +
+              messageNumber(s_.replay.stale_cloud_timeout_s) + " s): vehicle commanded to stop");
   } else if (!stale && stale_) {
     event(t, "clouds_resumed",
-          last_cloud_name_ + " at t = " + num(last_cloud_s_) + " s: planning resumes");
+          last_cloud_name_ + " at t = " + messageNumber(last_cloud_s_) + " s: planning resumes");
   }
   stale_ = stale;
   return stale;
@@ -241,8 +236,8 @@ bool ReplayRun::takeGoals(double t) {
   while (gi_ < log_.later_goals.size() && log_.later_goals[gi_].stamp_s <= t + kStampSlack_s) {
     res_.goal = log_.later_goals[gi_++].goal;
     event(t, "new_goal",
-          "goal (" + num(res_.goal.x) + ", " + num(res_.goal.y) + ", " + num(res_.goal.yaw) +
-              "): seeding to it from the vehicle's pose");
+          "goal (" + messageNumber(res_.goal.x) + ", " + messageNumber(res_.goal.y) + ", " +
+              messageNumber(res_.goal.yaw) + "): seeding to it from the vehicle's pose");
     changed = true;
   }
   return changed;

@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Options {
+struct BenchOptions {
   std::string config, out, shard = "0/1", trial, worker_out, poses, config_hash;
   int jobs = 1;
   bool quiet = false;
@@ -33,7 +33,8 @@ void writeRowAtomically(const fs::path& dir, const nlohmann::json& row) {
   fs::rename(tmp, dir / "row.json");
 }
 
-int runOneTrial(const bench::BenchConfig& b, const PluginRegistry& registry, const Options& o) {
+int runOneTrial(const bench::BenchConfig& b, const PluginRegistry& registry,
+                const BenchOptions& o) {
   const bench::TrialKey key = bench::parseTrialKey(o.trial, b);
   std::optional<bench::PosePair> poses;
   if (!o.poses.empty()) poses = bench::parsePoses(o.poses);
@@ -70,7 +71,7 @@ Action addBenchCommand(CLI::App& app) {
       "bench",
       "Closed-loop benchmark: every planner of a bench config on the same generated maps and "
       "start-goal pairs, each trial in a worker process (docs/benchmarking.md)");
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<BenchOptions>();
   cmd->add_option("CONFIG", o->config, "Bench config (YAML), e.g. configs/bench/smoke.yaml")
       ->required();
   cmd->add_option("--out", o->out,

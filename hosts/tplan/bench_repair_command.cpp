@@ -21,7 +21,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-struct Options {
+struct BenchRepairOptions {
   std::string config;
   int trials = 20;
   double ahead_m = 10.0, obstacle_m = 1.0;
@@ -65,7 +65,7 @@ MapChange setObstacle(TerrainMap& map, const Pose2& centre, double radius,
 
 Trial runTrial(const PipelineConfig& config, AssembledPipeline& p, HybridPipeline& h,
                LocalRepairer& scratch, const Path& backbone, const Pose2& goal, double s_vehicle,
-               const Options& o) {
+               const BenchRepairOptions& o) {
   Trial t;
   const HybridParams params = HybridParams::from(config.hybrid);
   const Pose2 vehicle = backbone[sampleAt(backbone, s_vehicle)].pose;
@@ -124,7 +124,7 @@ json statsJson(const hosts::SampleStats& s) {
   return {{"p50", s.p50}, {"p99", s.p99}, {"max", s.max}, {"mean", s.mean}};
 }
 
-json summarize(const std::vector<Trial>& trials) {
+json repairSummary(const std::vector<Trial>& trials) {
   std::vector<double> repair, tick;
   double inc = 0, scratch = 0;
   int equal = 0, repaired = 0;
@@ -149,7 +149,7 @@ json summarize(const std::vector<Trial>& trials) {
           {"oracle_equal_fraction", repaired ? json(equal / double(repaired)) : json(nullptr)}};
 }
 
-void printText(const json& j) {
+void printRepairSummary(const json& j) {
   std::cout << std::setprecision(4) << j["trials"] << " trials, repaired "
             << 100.0 * j["repaired_fraction"].get<double>() << " % (" << j["actions"].dump()
             << ")\n"
@@ -166,7 +166,7 @@ void printText(const json& j) {
 Action addBenchRepairCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "bench-repair", "Repair benchmark: an obstacle appears on the committed path, N times");
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<BenchRepairOptions>();
   cmd->add_option("CONFIG", o->config,
                   "Pipeline config with global_planner, local_repairer, start and goal")
       ->required();
@@ -203,11 +203,11 @@ Action addBenchRepairCommand(CLI::App& app) {
     for (int i = 0; i < o->trials; ++i)
       trials.push_back(runTrial(config, p, h, *scratch, backbone, *config.goal,
                                 usable * (i + 0.5) / o->trials, *o));
-    const json j = summarize(trials);
+    const json j = repairSummary(trials);
     if (o->json)
       std::cout << j.dump(2) << "\n";
     else
-      printText(j);
+      printRepairSummary(j);
     return int(kOk);
   };
 }

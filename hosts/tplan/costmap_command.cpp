@@ -22,9 +22,9 @@ namespace tp::cli {
 namespace {
 
 using Clock = SteadyClock;
-using nlohmann::json;
+using Json = nlohmann::json;
 
-struct Options {
+struct CostmapOptions {
   std::string config;
   std::string out;
   std::optional<std::uint64_t> seed;
@@ -40,8 +40,8 @@ struct Options {
                    "labels; --soil-from-synthetic SEED overlays synthetic ones (docs/costmap.md)");
 }
 
-AssembledPipeline assemble(const Options& o, const PipelineConfig& config,
-                           const PluginRegistry& registry, json& timing) {
+AssembledPipeline assemble(const CostmapOptions& o, const PipelineConfig& config,
+                           const PluginRegistry& registry, Json& timing) {
   double soil_ms = 0;
   MapEdit edit;
   if (o.soil_seed)
@@ -83,7 +83,8 @@ std::string fusedSoilLayer(const CostModel& model) {
   return layers::kCSoilUcb;
 }
 
-std::string figureNote(const Options& o, const PipelineConfig& config, const TerrainMap& map) {
+std::string figureNote(const CostmapOptions& o, const PipelineConfig& config,
+                       const TerrainMap& map) {
   const GridGeometry& g = map.geometry();
   std::string source = config.map.type;
   if (config.map.type == "files")
@@ -99,9 +100,9 @@ std::string figureNote(const Options& o, const PipelineConfig& config, const Ter
 }
 
 // Every layer as GeoTIFF (floats) and PNG preview, then the two figures. Returns the file names.
-std::vector<std::string> writeAll(const Options& o, const PipelineConfig& config,
+std::vector<std::string> writeAll(const CostmapOptions& o, const PipelineConfig& config,
                                   const AssembledPipeline& c, const hosts::OutputDirectory& out,
-                                  json& timing) {
+                                  Json& timing) {
   std::vector<std::string> files;
   const TerrainMap& map = *c.map;
   auto t = Clock::now();
@@ -132,7 +133,7 @@ std::vector<std::string> writeAll(const Options& o, const PipelineConfig& config
   return files;
 }
 
-json labelStats(const LabelLayer& labels) {
+Json labelStats(const LabelLayer& labels) {
   std::vector<std::size_t> counts(labels.legend.size(), 0);
   std::size_t unknown = 0;
   for (std::int32_t v : labels.data()) {
@@ -141,21 +142,21 @@ json labelStats(const LabelLayer& labels) {
     else
       ++unknown;
   }
-  json fractions = json::object();
+  Json fractions = Json::object();
   const double n = double(labels.data().size());
   for (std::size_t i = 0; i < counts.size(); ++i) fractions[labels.legend[i]] = counts[i] / n;
   return {{"class_fractions", fractions}, {"unknown_fraction", unknown / n}};
 }
 
-json summarize(const Options& o, const PipelineConfig& config, const TerrainMap& map,
-               std::vector<std::string> files, json timing) {
+Json costmapSummary(const CostmapOptions& o, const PipelineConfig& config, const TerrainMap& map,
+                    std::vector<std::string> files, Json timing) {
   const GridGeometry& g = map.geometry();
-  json layers = json::object();
+  Json layers = Json::object();
   for (const auto& name : map.layerNames())
     layers[name] = map.hasFloatLayer(name) ? hosts::layerStats(map.floatLayer(name))
                                            : labelStats(map.labelLayer(name));
-  json soil =
-      o.soil_seed ? json{{"source", "synthetic"}, {"seed", *o.soil_seed}} : json{{"source", "map"}};
+  Json soil =
+      o.soil_seed ? Json{{"source", "synthetic"}, {"seed", *o.soil_seed}} : Json{{"source", "map"}};
   std::sort(files.begin(), files.end());
   return {{"outcome", "success"},
           {"config", config.file.string()},
@@ -177,7 +178,7 @@ Action addCostmapCommand(CLI::App& app) {
       "Compute a config's cost maps and draw them: every layer as GeoTIFF and PNG, the paper's "
       "cost-fusion figure (fig5_costs.png: soil + slope -> fused cost) and its Fig. 2 "
       "(fig2_soil_surface.png: soil cost over k_c, k_phi)");
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<CostmapOptions>();
   cmd->add_option("CONFIG", o->config, "Pipeline config (YAML)")->required();
   cmd->add_option("--out", o->out, "Write the GeoTIFFs and PNGs here (replaced as a whole)")
       ->required()
@@ -197,7 +198,7 @@ Action addCostmapCommand(CLI::App& app) {
     PipelineConfig config = loadConfig(o->config, registry);
     if (o->seed) config.seed = *o->seed;
     hosts::OutputDirectory out(o->out);  // before the work: an unwritable --out fails fast
-    json timing = json::object();
+    Json timing = Json::object();
     AssembledPipeline costed = assemble(*o, config, registry, timing);
     for (const auto& t : costed.cost_model->terms())
       for (const auto& w : t.term->warnings())
@@ -205,7 +206,7 @@ Action addCostmapCommand(CLI::App& app) {
     std::vector<std::string> files = writeAll(*o, config, costed, out, timing);
     out.commit();
     timing["total"] = msSince(t0);
-    std::cout << summarize(*o, config, *costed.map, std::move(files), timing).dump(2) << "\n";
+    std::cout << costmapSummary(*o, config, *costed.map, std::move(files), timing).dump(2) << "\n";
     return int(kOk);
   };
 }

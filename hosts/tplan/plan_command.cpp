@@ -47,7 +47,7 @@ Timed runQuery(GlobalPlanner& planner, const Query& q, double time_limit_s, bool
   return t;
 }
 
-json toJson(const PipelineConfig& config, const Query& q, const Timed& t) {
+json planJson(const PipelineConfig& config, const Query& q, const Timed& t) {
   const PlanResult& r = t.result;
   json improvements = json::array();
   for (const auto& [ms, cost] : t.improvements) improvements.push_back({ms, cost});
@@ -71,7 +71,7 @@ json toJson(const PipelineConfig& config, const Query& q, const Timed& t) {
 }
 
 // One line on stdout; a failure's reason goes to stderr (see the action).
-void printText(const json& j) {
+void printPlan(const json& j) {
   std::cout << std::setprecision(6) << j["planner"].get<std::string>() << ": "
             << j["outcome"].get<std::string>();
   if (j["outcome"] == "success")
@@ -141,12 +141,12 @@ Action addPlanCommand(CLI::App& app) {
     const Query q = resolveQuery(config, o->start, o->goal);
     AssembledPipeline p = assemblePipeline(config, registry);
     const Timed t = runQuery(*p.global_planner, q, o->time_limit_s, !o->out.empty(), o->first);
-    const json j = toJson(config, q, t);
+    const json j = planJson(config, q, t);
     if (!o->out.empty()) writeOutputs(o->out, p, q, t, j);
     if (o->json)
       std::cout << j.dump(2) << "\n";
     else
-      printText(j);
+      printPlan(j);
     if (!t.result.status.ok()) {
       std::cerr << toString(t.result.status.outcome) << ": " << t.result.status.message << "\n";
       return int(kJobFailed);

@@ -45,8 +45,8 @@ json posesJson(const Primitive& p) {
   return poses;
 }
 
-json toJson(const std::string& type, const PrimitiveSet& set, const Pose2& from, const Pose2& to,
-            const Primitive& p) {
+json steerJson(const std::string& type, const PrimitiveSet& set, const Pose2& from, const Pose2& to,
+               const Primitive& p) {
   json j{{"primitive_set", type},
          {"turning_radius_m", set.turningRadius()},
          {"allows_reverse", set.allowsReverse()},
@@ -63,7 +63,7 @@ json toJson(const std::string& type, const PrimitiveSet& set, const Pose2& from,
   return j;
 }
 
-void printText(const std::string& type, const PrimitiveSet& set, const Primitive& p) {
+void printSteer(const std::string& type, const PrimitiveSet& set, const Primitive& p) {
   std::cout << std::setprecision(6) << type << " (R_min " << set.turningRadius() << " m"
             << (set.allowsReverse() ? ", with reverse" : ", forward only") << "): " << p.word
             << ", " << p.length() << " m";
@@ -104,9 +104,9 @@ Action addSteerCommand(CLI::App& app) {
       return int(kJobFailed);
     }
     if (o->json)
-      std::cout << toJson(config.primitives->type, *set, from, to, *primitive).dump(2) << "\n";
+      std::cout << steerJson(config.primitives->type, *set, from, to, *primitive).dump(2) << "\n";
     else
-      printText(config.primitives->type, *set, *primitive);
+      printSteer(config.primitives->type, *set, *primitive);
     return int(kOk);
   };
 }

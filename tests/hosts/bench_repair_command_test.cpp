@@ -9,8 +9,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
-
 // The hybrid on a flat 40 m x 24 m world: every post can be driven around.
 std::string config(const test::TempDir& dir, const std::string& extra = "") {
   return dir
@@ -32,7 +30,8 @@ std::string config(const test::TempDir& dir, const std::string& extra = "") {
 
 TEST(TplanBenchRepair, EveryPostIsRepairedAndEqualsTheOracle) {
   test::TempDir dir;
-  const auto r = test::runCommand(tplan("bench-repair " + config(dir) + " --trials 4 --json"));
+  const auto r =
+      test::runCommand(test::tplan("bench-repair " + config(dir) + " --trials 4 --json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["trials"], 4);
@@ -52,7 +51,7 @@ TEST(TplanBenchRepair, AConfigWithoutARepairerIsBadInput) {
   const auto config =
       dir.write("no_repairer.yaml",
                 "include: " + test::sourceDir() + "/configs/default.yaml\nlocal_repairer: null\n");
-  const auto r = test::runCommand(tplan("bench-repair " + config.string() + " --trials 1"));
+  const auto r = test::runCommand(test::tplan("bench-repair " + config.string() + " --trials 1"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bench-repair needs global_planner:, local_repairer:"));
 }

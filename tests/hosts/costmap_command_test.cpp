@@ -19,8 +19,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 
-std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
-
 // A small synthetic world: every layer the built-in cost terms write, obstacles included.
 std::string syntheticConfig() {
   const std::string src = test::sourceDir();
@@ -59,7 +57,7 @@ void expectOnly(const fs::path& dir, const std::set<std::string>& keep) {
 }
 
 json runCostmap(const std::string& args) {
-  const auto r = test::runCommand(tplan("costmap " + args));
+  const auto r = test::runCommand(test::tplan("costmap " + args));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return r.exit_code == 0 ? json::parse(r.out) : json{};
 }
@@ -112,8 +110,8 @@ TEST(CostmapCommand, GeoTiffsRoundTripWithTheMapGeometryAndTheSummaryStatistics)
 TEST(CostmapCommand, BadConfigExits2AndLeavesNoOutput) {
   test::TempDir dir;
   const auto bad = dir.write("bad.yaml", "vehicle: [\n");
-  const auto r =
-      test::runCommand(tplan("costmap " + bad.string() + " --out " + (dir / "maps").string()));
+  const auto r = test::runCommand(
+      test::tplan("costmap " + bad.string() + " --out " + (dir / "maps").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:2:1: YAML syntax error"));
   expectOnly(dir.path(), {"bad.yaml"});
@@ -125,7 +123,7 @@ TEST(CostmapCommand, UnwritableOutputDirectoryExits2AndLeavesNoOutput) {
   const auto blocker = dir.write("file", "not a directory\n");
   // Root ignores permissions, but not a regular file in the way of a directory.
   const auto r = test::runCommand(
-      tplan("costmap " + config.string() + " --out " + (blocker / "maps").string()));
+      test::tplan("costmap " + config.string() + " --out " + (blocker / "maps").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr(blocker.string()));
   expectOnly(dir.path(), {"world.yaml", "file"});
@@ -134,8 +132,8 @@ TEST(CostmapCommand, UnwritableOutputDirectoryExits2AndLeavesNoOutput) {
 TEST(CostmapCommand, MissingOutOptionIsAUsageError) {
   test::TempDir dir;
   const auto config = dir.write("world.yaml", syntheticConfig());
-  EXPECT_EQ(test::runCommand(tplan("costmap " + config.string())).exit_code, 2);
-  const auto help = test::runCommand(tplan("costmap --help"));
+  EXPECT_EQ(test::runCommand(test::tplan("costmap " + config.string())).exit_code, 2);
+  const auto help = test::runCommand(test::tplan("costmap --help"));
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_THAT(help.out, HasSubstr("--soil-from-synthetic"));
 }
@@ -161,8 +159,8 @@ fs::path writeBareDem(const test::TempDir& dir) {
 TEST(CostmapCommand, BareDemNeedsSyntheticSoilAndSaysSo) {
   test::TempDir dir;
   const auto config = writeBareDem(dir);
-  const auto r =
-      test::runCommand(tplan("costmap " + config.string() + " --out " + (dir / "maps").string()));
+  const auto r = test::runCommand(
+      test::tplan("costmap " + config.string() + " --out " + (dir / "maps").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("'soil_label'"));
   EXPECT_THAT(r.err, HasSubstr("--soil-from-synthetic"));

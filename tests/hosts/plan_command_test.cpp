@@ -16,8 +16,6 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using json = nlohmann::json;
 
-std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
-
 const char* kPlanner = R"(
 primitives: {type: dubins, turning_radius_m: 0.5}
 global_planner: {type: vd_rrt_star, max_iterations: 3000}
@@ -67,7 +65,7 @@ std::string boxedConfig(const test::TempDir& dir) {
 }
 
 json planJson(const std::string& args, int expected_exit) {
-  const auto r = test::runCommand(tplan("plan " + args + " --json"));
+  const auto r = test::runCommand(test::tplan("plan " + args + " --json"));
   EXPECT_EQ(r.exit_code, expected_exit) << r.err;
   return json::parse(r.out);
 }
@@ -106,7 +104,8 @@ TEST(TplanPlan, TheSameConfigAndSeedGiveTheSamePosesAndAnotherSeedAnother) {
 TEST(TplanPlan, OutWritesThePictureAndTheJson) {
   test::TempDir dir;
   const auto out = dir.path() / "plan-out";
-  const auto r = test::runCommand(tplan("plan " + flatConfig(dir) + " --out " + out.string()));
+  const auto r =
+      test::runCommand(test::tplan("plan " + flatConfig(dir) + " --out " + out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("success"));
   EXPECT_GT(fs::file_size(out / "plan.png"), 1000u);
@@ -130,12 +129,12 @@ TEST(TplanPlan, EndpointsOffTheMapOrInObstaclesAndUnreachableGoalsAreTypedFailur
 
 TEST(TplanPlan, BadOptionsAndAConfigWithoutAPlannerExit2WithTheReason) {
   test::TempDir dir;
-  const auto bad = test::runCommand(tplan("plan " + flatConfig(dir) + " --start 1,2"));
+  const auto bad = test::runCommand(test::tplan("plan " + flatConfig(dir) + " --start 1,2"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.err, HasSubstr("--start '1,2': expected X,Y,YAW"));
-  const auto none = test::runCommand(tplan("plan " + test::sourceDir() +
-                                           "/configs/primitives/dubins.yaml --start 1,1,0 "
-                                           "--goal 5,5,0"));
+  const auto none = test::runCommand(test::tplan("plan " + test::sourceDir() +
+                                                 "/configs/primitives/dubins.yaml --start 1,1,0 "
+                                                 "--goal 5,5,0"));
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_THAT(none.err, HasSubstr("no global_planner: section"));
 }

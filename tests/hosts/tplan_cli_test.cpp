@@ -13,10 +13,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
-
 TEST(TplanCli, PluginsJsonListsEveryPluginWithItsSchema) {
-  const auto r = test::runCommand(tplan("plugins --json"));
+  const auto r = test::runCommand(test::tplan("plugins --json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto list = nlohmann::json::parse(r.out);
   ASSERT_TRUE(list.is_array());
@@ -34,7 +32,8 @@ TEST(TplanCli, PluginsJsonListsEveryPluginWithItsSchema) {
 }
 
 TEST(TplanCli, ValidateAcceptsTheDefaultConfig) {
-  const auto r = test::runCommand(tplan("validate " + test::sourceDir() + "/configs/default.yaml"));
+  const auto r =
+      test::runCommand(test::tplan("validate " + test::sourceDir() + "/configs/default.yaml"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("ok"));
 }
@@ -45,7 +44,7 @@ TEST(TplanCli, ValidateAcceptsEveryShippedConfigAtOnce) {
   for (const char* dir : {"configs", "configs/planners", "configs/primitives"})
     for (const auto& e : fs::directory_iterator(test::sourceDir() + "/" + dir))
       if (e.path().extension() == ".yaml") files += " " + e.path().string();
-  const auto r = test::runCommand(tplan("validate" + files));
+  const auto r = test::runCommand(test::tplan("validate" + files));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("rrtx.yaml: ok"));
   EXPECT_THAT(r.out, HasSubstr("hybrid.yaml: ok"));
@@ -61,7 +60,7 @@ TEST(TplanCli, ValidateReportsThreeMistakesWithLineAndColumnAndExits2) {
   text.replace(text.find("tau_slope"), 9, "tau_slop");
   text.replace(text.find("resolution_m"), 12, "resolution");
   const auto file = dir.write("bad.yaml", text);
-  const auto r = test::runCommand(tplan("validate " + file.string()));
+  const auto r = test::runCommand(test::tplan("validate " + file.string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:"));
   EXPECT_THAT(r.err, HasSubstr("cost_model.c_high: -2 is out of range; allowed [0, 1000000]"));
@@ -90,7 +89,7 @@ TEST(TplanCli, RunDrivesTheScenarioAndWritesACompleteOutputDirectory) {
       smallScenario(dir, 240, 20.0, "global_planner: {type: vd_rrt_star, max_iterations: 3000}\n");
   const auto out = dir / "run";
   const auto r =
-      test::runCommand(tplan("run " + config.string() + " --seed 4 --out " + out.string()));
+      test::runCommand(test::tplan("run " + config.string() + " --seed 4 --out " + out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   EXPECT_EQ(summary, nlohmann::json::parse(r.out));  // printed and written alike
@@ -116,8 +115,8 @@ TEST(TplanCli, RunRefusesToRecordIntoADirectoryThatHoldsSomething) {
   fs::create_directories(dir / "log");
   dir.write("log/keep.txt", "mine");
   const auto r =
-      test::runCommand(tplan("run " + config.string() + " --record " + (dir / "log").string() +
-                             " --out " + (dir / "run").string()));
+      test::runCommand(test::tplan("run " + config.string() + " --record " +
+                                   (dir / "log").string() + " --out " + (dir / "run").string()));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr((dir / "log").string()));
   EXPECT_FALSE(fs::exists(dir / "run"));
@@ -131,7 +130,7 @@ TEST(TplanCli, RunRefusesAConfigWithoutTheHybridsPlanners) {
       dir.write("no_repairer.yaml",
                 "include: " + test::sourceDir() + "/configs/default.yaml\nlocal_repairer: null\n");
   const auto r =
-      test::runCommand(tplan("run " + config.string() + " --out " + (dir / "run").string()));
+      test::runCommand(test::tplan("run " + config.string() + " --out " + (dir / "run").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("needs primitives:, global_planner: and local_repairer:"));
   EXPECT_FALSE(fs::exists(dir / "run"));
@@ -141,7 +140,7 @@ TEST(TplanCli, BadInputLeavesNoOutputBehind) {
   test::TempDir dir;
   const auto bad = dir.write("bad.yaml", "vehicle: [\n");
   const auto r =
-      test::runCommand(tplan("run " + bad.string() + " --out " + (dir / "run").string()));
+      test::runCommand(test::tplan("run " + bad.string() + " --out " + (dir / "run").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:2:1: YAML syntax error"));
   EXPECT_FALSE(fs::exists(dir / "run"));
@@ -149,9 +148,9 @@ TEST(TplanCli, BadInputLeavesNoOutputBehind) {
 }
 
 TEST(TplanCli, UsageErrorsExit2AndHelpExits0) {
-  EXPECT_EQ(test::runCommand(tplan("frobnicate")).exit_code, 2);
-  EXPECT_EQ(test::runCommand(tplan("validate")).exit_code, 2);
-  const auto help = test::runCommand(tplan("run --help"));
+  EXPECT_EQ(test::runCommand(test::tplan("frobnicate")).exit_code, 2);
+  EXPECT_EQ(test::runCommand(test::tplan("validate")).exit_code, 2);
+  const auto help = test::runCommand(test::tplan("run --help"));
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_THAT(help.out, HasSubstr("--seed"));
 }

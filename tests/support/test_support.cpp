@@ -67,14 +67,7 @@ std::string fixturePluginDir(const std::string& fixture) {
   return std::string(TP_FIXTURE_PLUGIN_DIR) + "/" + fixture;
 }
 
-namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
+namespace {}  // namespace
 
 CommandResult runCommand(const std::string& command) {
   TempDir tmp;
@@ -82,8 +75,8 @@ CommandResult runCommand(const std::string& command) {
   const int status = std::system(full.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(tmp / "out");
-  r.err = slurp(tmp / "err");
+  r.out = fileText(tmp / "out");
+  r.err = fileText(tmp / "err");
   return r;
 }
 
@@ -103,5 +96,14 @@ pitch_limit_rad: 0.52
 roll_limit_rad: 0.44
 sinkage_limit: 0.8
 )";
+
+std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
+
+std::string fileText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 }  // namespace tp::test

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstring>
 #include <filesystem>
+#include <random>
 #include <string>
 
 namespace tp::test {
@@ -22,6 +24,17 @@ class TempDir {
 };
 
 // ../shared/data of the source tree (TP_SHARED_DATA overrides); empty if absent.
+// [0, 1) from the top 53 bits of one draw: the same on every standard library.
+inline double unitDraw(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+
+// Bit-identical, the determinism tests' equality (NaN equals NaN, 0.0 differs from -0.0).
+// memcmp, not std::bit_cast: the ROS tests are C++17.
+inline bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The whole file as bytes; "" when it cannot be read.
+std::string fileText(const std::filesystem::path& p);
+
 std::filesystem::path sharedDataDir();
 
 std::string sourceDir();
@@ -35,6 +48,8 @@ struct CommandResult {
   std::string err;
 };
 CommandResult runCommand(const std::string& command);
+// The command line that runs the tplan this build made with `args`.
+std::string tplan(const std::string& args);
 
 inline const std::string kAllLoam = "soil_labels: [loam], soil_fractions: [1]";
 

@@ -37,6 +37,12 @@ class Diagnostics {
   std::vector<Diagnostic> errors_;
 };
 
+// A number as an error message quotes it: 6 significant digits, as printf's %g.
+std::string messageNumber(double v);
+
+// "a, b, c", or "none" for no names: the list of known names an error message cites.
+std::string joinedNames(const std::vector<std::string>& names);
+
 // Bad input (exit code 2 in the CLI): a config, a file, a parameter out of range.
 class InputError : public std::runtime_error {
  public:

@@ -90,9 +90,8 @@ MadePlanner makePlanner(const std::string& name, const ob::ProblemDefinitionPtr&
                         bool kd_tree_nn) {
   for (const auto& [n, make] : table())
     if (n == name) return make({pdef, params, where, kd_tree_nn});
-  std::string known;
-  for (const auto& n : knownPlannerNames()) known += (known.empty() ? "" : ", ") + n;
-  std::string msg = "unknown OMPL planner '" + name + "' (known: " + known + ")";
+  std::string msg =
+      "unknown OMPL planner '" + name + "' (known: " + joinedNames(knownPlannerNames()) + ")";
   const std::string near = closestMatch(name, knownPlannerNames());
   if (!near.empty()) msg += "; did you mean '" + near + "'?";
   throw InputError(msg);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tp/config/schema_validation.hpp"
+#include "tp/diagnostics.hpp"
 #include "tp/params/exact_integer.hpp"
 
 namespace tp {
@@ -102,12 +103,8 @@ void Loader::readVehicle(const std::vector<YamlEntry>& top, const SourceMark& ro
 void Loader::readMap(const std::vector<YamlEntry>& top, const SourceMark& root_mark) {
   const YamlEntry* e = section(top, "map");
   if (!e) {
-    diags.error(
-        root_mark, "missing required section 'map' (types: " + [] {
-          std::string s;
-          for (const auto& n : mapSourceTypeNames()) s += (s.empty() ? "" : ", ") + n;
-          return s;
-        }() + ")");
+    diags.error(root_mark, "missing required section 'map' (types: " +
+                               joinedNames(mapSourceTypeNames()) + ")");
     return;
   }
   const auto entries = mappingEntries(e->value, "map", diags);
@@ -122,10 +119,8 @@ void Loader::readMap(const std::vector<YamlEntry>& top, const SourceMark& root_m
   config.map.type = type_it->value.node.Scalar();
   const MapSourceType* t = findMapSourceType(config.map.type);
   if (!t) {
-    std::string known;
-    for (const auto& n : mapSourceTypeNames()) known += (known.empty() ? "" : ", ") + n;
-    std::string msg =
-        "map: unknown map source type '" + config.map.type + "' (known: " + known + ")";
+    std::string msg = "map: unknown map source type '" + config.map.type +
+                      "' (known: " + joinedNames(mapSourceTypeNames()) + ")";
     const std::string near = closestMatch(config.map.type, mapSourceTypeNames());
     if (!near.empty()) msg += "; did you mean '" + near + "'?";
     diags.error(type_it->value.mark(), msg);

@@ -10,12 +10,6 @@ namespace tp {
 
 namespace {
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-
 // Kahn's algorithm over "writer of L before reader of L"; ties keep config order so that the
 // run order is deterministic and predictable.
 std::vector<std::size_t> dependencyOrder(const std::vector<CostTermInstance>& terms,
@@ -38,7 +32,7 @@ std::vector<std::size_t> dependencyOrder(const std::vector<CostTermInstance>& te
       else if (it == writer.end() && !map.hasLayer(r))
         throw InputError("cost term '" + terms[i].name + "' reads layer '" + r +
                          "', which neither the map nor another cost term provides (map layers: " +
-                         join(map.layerNames()) + ")");
+                         joinedNames(map.layerNames()) + ")");
     }
   std::vector<std::size_t> order;
   std::vector<bool> done(terms.size(), false);
@@ -56,7 +50,7 @@ std::vector<std::size_t> dependencyOrder(const std::vector<CostTermInstance>& te
       std::vector<std::string> stuck;
       for (std::size_t i = 0; i < terms.size(); ++i)
         if (!done[i]) stuck.push_back(terms[i].name);
-      throw InputError("cost terms depend on each other in a cycle: " + join(stuck));
+      throw InputError("cost terms depend on each other in a cycle: " + joinedNames(stuck));
     }
   }
   return order;

@@ -15,8 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // Owns what GDALWarpOperation borrows, so that an exception cannot leak it.
 struct WarpSetup {
   GDALWarpOptions* options = GDALCreateWarpOptions();
@@ -79,8 +77,8 @@ DatasetPtr memoryDataset(const GridGeometry& geometry, int bands, GDALDataType t
   GeoTransform gt = geoTransformOf(geometry);
   ds->SetGeoTransform(gt.data());
   for (int b = 1; b <= bands; ++b) {
-    ds->GetRasterBand(b)->SetNoDataValue(kNaN);
-    ds->GetRasterBand(b)->Fill(kNaN);
+    ds->GetRasterBand(b)->SetNoDataValue(kNoData);
+    ds->GetRasterBand(b)->Fill(kNoData);
   }
   return ds;
 }
@@ -178,7 +176,7 @@ std::vector<double> warpBand(GDALDataset& src, int band, const GeoTransform& src
   wo->eWorkingDataType = GDT_Float64;
   // Declaring the nodata value is what keeps it out of every weighted mean.
   if (src_nodata) wo->padfSrcNoDataReal = oneDouble(*src_nodata);
-  wo->padfDstNoDataReal = oneDouble(kNaN);
+  wo->padfDstNoDataReal = oneDouble(kNoData);
   wo->papszWarpOptions = CSLSetNameValue(wo->papszWarpOptions, "INIT_DEST", "NO_DATA");
   // Both grids share one frame (no CRS given), so the transform is the two affine maps.
   wo->pTransformerArg =

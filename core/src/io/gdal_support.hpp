@@ -8,6 +8,7 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,9 @@
 #include "tp/map/grid_geometry.hpp"
 
 namespace tp::gdal {
+
+// What the rasters we write and read mark a cell without data with.
+inline constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();
 
 // While alive, GDAL errors on this thread are recorded (for lastError()) but not printed: we
 // report them ourselves, once, with the file name. Also registers GDAL's drivers on first use.

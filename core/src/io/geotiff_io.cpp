@@ -14,8 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 void checkOptions(const DemReadOptions& o, const fs::path& file) {
   if (!std::isfinite(o.z_scale) || o.z_scale == 0.0)
     throw InputError(file.string() + ": z_scale must be finite and non-zero, got " +
@@ -56,7 +54,7 @@ void maskNoData(std::vector<double>& values, std::optional<double> nodata, bool 
   const double nd = *nodata;
   const float ndf = float(nd);
   for (double& v : values)
-    if (v == nd || (float32 && float(v) == ndf)) v = kNaN;
+    if (v == nd || (float32 && float(v) == ndf)) v = gdal::kNoData;
 }
 
 // A GDAL sidecar (.aux.xml) written next to the temporary must follow it or go with it.
@@ -139,7 +137,7 @@ void writeGeoTiff(const TerrainMap& map, const std::string& layer_name, const fs
         (!map.crsWkt().empty() && ds->SetProjection(map.crsWkt().c_str()) != CE_None))
       throw InputError(where + "cannot set georeference: " + gdal::lastError());
     GDALRasterBand& band = *ds->GetRasterBand(1);
-    band.SetNoDataValue(kNaN);
+    band.SetNoDataValue(gdal::kNoData);
     band.SetDescription(layer_name.c_str());
 
     std::vector<float> rows(g.cellCount());

@@ -1,5 +1,6 @@
 #include "tp/io/map_source.hpp"
 
+#include "tp/diagnostics.hpp"
 #include "tp/io/geotiff_io.hpp"
 #include "tp/io/label_raster_io.hpp"
 #include "tp/io/native_map_io.hpp"
@@ -16,12 +17,6 @@ namespace {
 fs::path resolve(const fs::path& base_dir, const std::string& name) {
   const fs::path p(name);
   return p.is_absolute() || base_dir.empty() ? p : base_dir / p;
-}
-
-std::string joined(const std::vector<std::string>& words) {
-  std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
-  return s;
 }
 
 // ---- synthetic ----
@@ -189,7 +184,8 @@ ParamValues completed(const ParamValues& given, const ParamSchema& schema) {
   ParamValues out = ParamValues::defaultsOf(schema);
   for (const auto& [name, value] : given.all()) {
     if (!schema.find(name))
-      throw InputError("unknown parameter '" + name + "' (known: " + joined(schema.names()) + ")");
+      throw InputError("unknown parameter '" + name + "' (known: " + joinedNames(schema.names()) +
+                       ")");
     out.set(name, value, given.where(name));
   }
   for (const ParamSpec& spec : schema.specs())
@@ -236,7 +232,7 @@ TerrainMap buildMap(const MapSourceSpec& spec, std::uint64_t run_seed) {
   const MapSourceType* type = findMapSourceType(spec.type);
   if (!type)
     throw InputError(prefix + ": unknown type '" + spec.type +
-                     "' (known: " + joined(mapSourceTypeNames()) + ")");
+                     "' (known: " + joinedNames(mapSourceTypeNames()) + ")");
   try {
     return type->build(completed(spec.params, type->schema), spec.base_dir, run_seed);
   } catch (const InputError& e) {

@@ -299,7 +299,7 @@ void placeObstacles(const SyntheticTerrainParams& p, TerrainMap& map,
   for (std::size_t c = 0; c < h.size(); ++c) h[c] -= depth.data()[c];
 }
 
-void checkRange(const SizeRange& r, const std::string& name) {
+void checkSizeRange(const SizeRange& r, const std::string& name) {
   check(std::isfinite(r.min) && std::isfinite(r.max) && r.min > 0 && r.min <= r.max,
         name + " must satisfy 0 < min <= max (m), got [" + std::to_string(r.min) + ", " +
             std::to_string(r.max) + "]");
@@ -317,13 +317,13 @@ void validateObstacleMix(const SyntheticTerrainParams& p) {
   }
   check(std::abs(sum - 1.0) <= 1e-6,
         "obstacle_mix must sum to 1 (+-1e-6), got " + std::to_string(sum));
-  checkRange(p.post_radius_m, "post_radius_m");
-  checkRange(p.post_height_m, "post_height_m");
-  checkRange(p.boulder_radius_m, "boulder_radius_m");
-  checkRange(p.boulder_height_m, "boulder_height_m");
-  checkRange(p.fence_length_m, "fence_length_m");
-  checkRange(p.depression_radius_m, "depression_radius_m");
-  checkRange(p.depression_depth_m, "depression_depth_m");
+  checkSizeRange(p.post_radius_m, "post_radius_m");
+  checkSizeRange(p.post_height_m, "post_height_m");
+  checkSizeRange(p.boulder_radius_m, "boulder_radius_m");
+  checkSizeRange(p.boulder_height_m, "boulder_height_m");
+  checkSizeRange(p.fence_length_m, "fence_length_m");
+  checkSizeRange(p.depression_radius_m, "depression_radius_m");
+  checkSizeRange(p.depression_depth_m, "depression_depth_m");
   check(std::isfinite(p.fence_thickness_m) && p.fence_thickness_m > 0,
         "fence_thickness_m must be > 0 m");
   check(std::isfinite(p.fence_height_m) && p.fence_height_m > 0, "fence_height_m must be > 0 m");

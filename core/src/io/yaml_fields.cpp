@@ -20,12 +20,6 @@ std::optional<T> scalar(const YamlEntry& e, const char* expected, Diagnostics& d
   return std::nullopt;
 }
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
-  return s;
-}
-
 }  // namespace
 
 std::optional<double> number(const YamlEntry& e, Diagnostics& diags) {
@@ -68,8 +62,8 @@ void reportUnknownKeys(const std::vector<YamlEntry>& entries, const std::vector<
                        const std::string& what, Diagnostics& diags) {
   for (const YamlEntry& e : entries)
     if (std::find(known.begin(), known.end(), e.key) == known.end())
-      diags.error(e.key_mark,
-                  "unknown key '" + e.key + "' in " + what + " (known: " + joined(known) + ")");
+      diags.error(e.key_mark, "unknown key '" + e.key + "' in " + what +
+                                  " (known: " + joinedNames(known) + ")");
 }
 
 const YamlEntry* find(const std::vector<YamlEntry>& entries, const std::string& key, bool required,

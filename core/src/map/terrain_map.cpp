@@ -21,10 +21,8 @@ LabelLayer& TerrainMap::addLabelLayer(const std::string& name) {
 }
 
 std::string TerrainMap::missing(const std::string& name, const char* kind) const {
-  std::string known;
-  for (const auto& n : layerNames()) known += (known.empty() ? "" : ", ") + n;
   return std::string("the map has no ") + kind + " layer '" + name +
-         "' (layers: " + (known.empty() ? "none" : known) + ")";
+         "' (layers: " + joinedNames(layerNames()) + ")";
 }
 
 FloatLayer& TerrainMap::floatLayer(const std::string& name) {

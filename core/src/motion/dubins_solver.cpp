@@ -26,7 +26,7 @@ using motion::sameState;
 
 // Two circles closer than this (in radii) count as touching: an inner tangent of length 0.
 constexpr double kTangentSlack = 1e-10;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoWord = std::numeric_limits<double>::infinity();
 
 // The problem in Dubins' normal form, unit radius: start at the origin with heading alpha, goal
 // at (d, 0) with heading beta. Only the unit heading vectors are kept; turn_left is the
@@ -69,7 +69,7 @@ struct WordPair {
 };
 
 WordPair finish(Pair t, Pair p, Pair q, PairMask exists) {
-  return {t, p, q, select(exists, (t + p) + q, Pair{kInf, kInf})};
+  return {t, p, q, select(exists, (t + p) + q, Pair{kNoWord, kNoWord})};
 }
 
 // All six words, solved exactly rather than pruned by bounds: the pairs of queries a planner
@@ -110,7 +110,7 @@ Words solveWords(const NormalForm& n) {
   // LSL and RSR always exist; the inner tangents need centres at least 2 radii apart.
   Words out{{finish(t_ss, p_ss, select(one_arc, turns, wrap(turns - t_ss)), PairMask{-1, -1}),
              finish(t_inner, p_inner, wrap(t_inner - turns), inner_sq >= 4.0 - kTangentSlack),
-             {Pair{}, Pair{}, Pair{}, Pair{kInf, kInf}}}};
+             {Pair{}, Pair{}, Pair{}, Pair{kNoWord, kNoWord}}}};
   if (!(same_sq[0] <= 16.0 || same_sq[1] <= 16.0)) return out;  // no CCC word exists
 
   // CCC: the outer circles are D = |c| <= 4 apart and the middle circle touches both, so the

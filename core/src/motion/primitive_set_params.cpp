@@ -14,7 +14,7 @@ namespace {
 constexpr const char* kRadius = "turning_radius_m";
 constexpr const char* kResolution = "lattice_resolution_m";
 constexpr const char* kHeadings = "heading_bins";
-constexpr const char* kMaxTurn = "lattice_max_turn_bins";
+constexpr const char* kMaxTurnParam = "lattice_max_turn_bins";
 constexpr const char* kFile = "lattice_file";
 
 bool explicitlySet(const ParamValues& p, const char* name) { return !p.where(name).file.empty(); }
@@ -64,7 +64,8 @@ std::vector<ParamSpec> latticeParamSpecs() {
       numberParam(kResolution, 0.5, "m", 0.01, 10.0, "spacing of lattice positions"),
       integerParam(kHeadings, 16, 8, 64,
                    "lattice headings, a multiple of 8 (grid-aligned as in Nav2 Smac)"),
-      integerParam(kMaxTurn, 2, 1, 8, "largest heading change of one lattice primitive, in bins"),
+      integerParam(kMaxTurnParam, 2, 1, 8,
+                   "largest heading change of one lattice primitive, in bins"),
       stringParam(kFile, std::string(),
                   "read the lattice primitives from this file (TerrainPlanner or Nav2 Smac "
                   "JSON, relative to the config) instead of generating them"),
@@ -77,7 +78,7 @@ StateLattice latticeFromParams(const PluginContext& c, double min_turning_radius
   LatticeSpec spec;
   spec.resolution_m = c.params.number(kResolution);
   spec.heading_bins = int(c.params.integer(kHeadings));
-  spec.max_turn_bins = int(c.params.integer(kMaxTurn));
+  spec.max_turn_bins = int(c.params.integer(kMaxTurnParam));
   return generateLattice(spec, min_turning_radius_m, allows_reverse);
 }
 

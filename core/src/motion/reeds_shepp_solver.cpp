@@ -19,7 +19,7 @@ using motion::kSameState;
 using motion::sameState;
 using motion::wrapPi;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoCandidate = std::numeric_limits<double>::infinity();
 constexpr double kHalfPi = 0.5 * kPi;
 // A segment whose sign test fails by less than this is a zero-length segment rounded the wrong
 // way; the formulas' sign conditions accept it.
@@ -42,7 +42,7 @@ struct Word {
   std::array<char, 5> types{};
   std::array<double, 5> lengths{};
   int size = 0;
-  double length = kInf;
+  double length = kNoCandidate;
 };
 
 Word word3(const char* t, double a, double b, double c) {
@@ -224,7 +224,7 @@ class Shortest {
     }
   }
 
-  double length_ = kInf;
+  double length_ = kNoCandidate;
   ReedsSheppPath path_;
 };
 
@@ -243,7 +243,8 @@ ReedsSheppPath solve(const Frame& f) {
   best.tryEverySymmetry(b, LpRmSmRm, true);
   best.tryEverySymmetry(f, LpRmSLmRp, false);  // CCSCC
   // The family is sufficient (Reeds & Shepp 1990, Theorem 1): some word always exists.
-  if (best.length() == kInf) throw std::logic_error("Reeds-Shepp: no word fits; this is a bug");
+  if (best.length() == kNoCandidate)
+    throw std::logic_error("Reeds-Shepp: no word fits; this is a bug");
   return best.path();
 }
 

@@ -68,8 +68,8 @@ std::string near(double v) {
   return s.str();
 }
 
-ReadPrimitive readPrimitive(const json& j, const std::vector<double>& headings, double res,
-                            const std::string& source, const std::string& path) {
+ReadPrimitive readSmacPrimitive(const json& j, const std::vector<double>& headings, double res,
+                                const std::string& source, const std::string& path) {
   const int n = int(headings.size());
   const long long id = integer(j, "trajectory_id", source, path);
   auto index = [&](const char* key) {
@@ -192,7 +192,7 @@ LatticeFile fromSmac(const json& j, const std::string& source) {
              std::to_string(prims.size()) + " primitives");
   std::size_t rotations = 0, slides = 0;
   for (std::size_t i = 0; i < prims.size(); ++i) {
-    ReadPrimitive r = readPrimitive(prims[i], f.heading_angles, f.resolution_m, source, at(i));
+    ReadPrimitive r = readSmacPrimitive(prims[i], f.heading_angles, f.resolution_m, source, at(i));
     if (r.primitive)
       f.primitives.push_back(std::move(*r.primitive));
     else if (r.skip == "in-place rotation")

@@ -15,7 +15,7 @@ constexpr double kEndTolerance = 1e-9;
 // Curvature may exceed 1 / R_min by rounding only.
 constexpr double kCurvatureSlack = 1e-9;
 
-std::string describe(const LatticePrimitive& p) {
+std::string describePrimitive(const LatticePrimitive& p) {
   std::ostringstream s;
   s << "lattice primitive " << p.id << " (heading " << p.start_heading << " -> " << p.end_heading
     << ", cell step (" << p.dx << ", " << p.dy << "))";
@@ -53,19 +53,21 @@ StateLattice::StateLattice(double resolution_m, HeadingSet headings, double min_
 void StateLattice::check(const LatticePrimitive& p) const {
   const int n = headings_.size();
   if (p.start_heading < 0 || p.start_heading >= n || p.end_heading < 0 || p.end_heading >= n)
-    throw InputError(describe(p) + ": heading index outside [0, " + std::to_string(n - 1) + "]");
+    throw InputError(describePrimitive(p) + ": heading index outside [0, " + std::to_string(n - 1) +
+                     "]");
   if (p.motion.segments.empty() || !(p.length() > 0.0))
-    throw InputError(describe(p) + ": has no motion (length 0)");
+    throw InputError(describePrimitive(p) + ": has no motion (length 0)");
   for (const auto& seg : p.motion.segments) {
     if (!std::isfinite(seg.length) || !std::isfinite(seg.curvature))
-      throw InputError(describe(p) + ": a segment length or curvature is not finite");
+      throw InputError(describePrimitive(p) + ": a segment length or curvature is not finite");
     if (std::abs(seg.curvature) > 1.0 / min_turning_radius_ + kCurvatureSlack)
-      throw InputError(describe(p) + ": turns with radius " +
+      throw InputError(describePrimitive(p) + ": turns with radius " +
                        std::to_string(1.0 / std::abs(seg.curvature)) +
                        " m, tighter than the minimum turning radius " +
                        std::to_string(min_turning_radius_) + " m");
     if (seg.length < 0 && !allows_reverse_)
-      throw InputError(describe(p) + ": drives in reverse, which this primitive set does not");
+      throw InputError(describePrimitive(p) +
+                       ": drives in reverse, which this primitive set does not");
   }
   const Pose2 end = primitiveEnd(p.motion);
   const double ex = p.dx * resolution_, ey = p.dy * resolution_;
@@ -76,8 +78,8 @@ void StateLattice::check(const LatticePrimitive& p) const {
       std::abs(wrapAngle(p.motion.start.yaw - headings_.angle(p.start_heading)));
   if (miss > kEndTolerance || yaw_miss > kEndTolerance || start_miss > kEndTolerance) {
     std::ostringstream s;
-    s << describe(p) << ": runs from (" << p.motion.start.x << ", " << p.motion.start.y << ", "
-      << p.motion.start.yaw << ") to (" << end.x << ", " << end.y << ", " << end.yaw
+    s << describePrimitive(p) << ": runs from (" << p.motion.start.x << ", " << p.motion.start.y
+      << ", " << p.motion.start.yaw << ") to (" << end.x << ", " << end.y << ", " << end.yaw
       << "), not from the origin to the lattice state (" << ex << ", " << ey << ", "
       << headings_.angle(p.end_heading) << "); off by " << std::max(miss, yaw_miss)
       << " (tolerance " << kEndTolerance << " m, rad)";

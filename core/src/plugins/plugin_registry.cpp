@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tp/config/schema_validation.hpp"
+#include "tp/diagnostics.hpp"
 #include "tp/interface_version.hpp"
 #include "tp/plugins/plugin_export.hpp"
 
@@ -45,7 +46,7 @@ bool worldWritable(const fs::path& p) {
 }
 
 // The descriptor of a loaded library, after checking that it is a plugin of this interface.
-const PluginDescriptor& describe(const Library& lib) {
+const PluginDescriptor& descriptorOf(const Library& lib) {
   using namespace plugin_abi;
   if (!lib.has(kInterfaceVersionSymbol) || !lib.has(kDescriptorSymbol))
     throw PluginError(std::string("not a TerrainPlanner plugin: it exports no '") +
@@ -86,7 +87,7 @@ void PluginRegistry::Impl::load(const fs::path& file) {
     auto lib = std::make_shared<Library>(
         boost::dll::fs::path(file.string()),
         boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
-    const PluginDescriptor& d = describe(*lib);
+    const PluginDescriptor& d = descriptorOf(*lib);
     admit(file, std::move(lib), d);
   } catch (const std::exception& e) {
     problems.push_back({file, e.what()});
@@ -182,10 +183,8 @@ fs::path PluginRegistry::fileOf(const PluginDescriptor& d) const {
 std::string unknownPluginMessage(const PluginRegistry& r, PluginKind kind,
                                  const std::string& type) {
   const auto known = r.typesOf(kind);
-  std::string list;
-  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
   std::string msg = std::string("unknown ") + toString(kind) + " type '" + type + "' (known " +
-                    toString(kind) + " types: " + (list.empty() ? "none" : list) + ")";
+                    toString(kind) + " types: " + joinedNames(known) + ")";
   const std::string near = closestMatch(type, known);
   if (!near.empty()) msg += "; did you mean '" + near + "'?";
   return msg;

@@ -14,19 +14,14 @@
 namespace tp {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // A 40 m x 40 m synthetic world with relief, soil patches and posts (2 % of the cells), all
 // three cost terms (soil, slope, attitude), the Jackal and the 0.5 m x 16 heading Dubins
 // lattice.
 // `origin`: the map's, as YAML ("[0, 0]" puts lattice states on exactly represented corners).
 AssembledPipeline assemble(const test::TempDir& dir, double map_resolution,
                            const std::string& origin = "[0, 0]") {
-  dir.write("vehicle.yaml", slurp(std::filesystem::path(test::sourceDir()) / "configs" /
-                                  "vehicles" / "jackal.yaml"));
+  dir.write("vehicle.yaml", test::fileText(std::filesystem::path(test::sourceDir()) / "configs" /
+                                           "vehicles" / "jackal.yaml"));
   const int cells = int(std::lround(40.0 / map_resolution));
   const auto file = dir.write(
       "config.yaml",

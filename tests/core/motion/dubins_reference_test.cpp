@@ -16,9 +16,6 @@ namespace {
 
 namespace ob = ompl::base;
 
-constexpr double kRadii[] = {0.5, 1.5, 3.0, 10.0};
-constexpr std::size_t kPairsPerRadius = 25000;  // 100 000 in all
-
 void setState(ob::State* s, const Pose2& p) {
   auto* se2 = s->as<ob::SE2StateSpace::StateType>();
   se2->setXY(p.x, p.y);
@@ -41,29 +38,21 @@ test::OracleAnswer omplDubins(const ob::DubinsStateSpace& space, const test::Sta
 }
 
 // How far OMPL's own path ends from the goal: it snaps arcs within 5e-7 of a full turn to 0.
-double omplEndError(const test::OracleAnswer& a, const test::StatePair& p, double r) {
+double omplDubinsEndError(const test::OracleAnswer& a, const test::StatePair& p, double r) {
   const DubinsSolver solver(r);
   const DubinsPath path{DubinsWord(int(a[1])), {a[2], a[3], a[4]}};
   const Pose2 end = primitiveEnd(solver.toPrimitive(p.from, path));
   return std::hypot(end.x - p.to.x, end.y - p.to.y) + std::abs(wrapAngle(end.yaw - p.to.yaw));
 }
 
-struct Tally {
+struct DubinsTally {
   std::size_t pairs = 0, aborted = 0, ompl_inexact = 0, shorter_than_ompl = 0, failures = 0;
 };
 
-// Random pairs must agree with the references to 1e-9. Degenerate ones sit where rounding of
-// the inputs decides between a tiny path and a full loop (a goal 1e-12 m to the side), or
-// where two circles touch and the length has a square-root singularity (an input rounded by
-// 1e-16 moves it by 1e-8): there ours must be a valid path (it ends on the goal to 1e-9) that no
-// reference beats by more than that conditioning, 1e-7.
-enum class Strictness { equal, no_longer };
-constexpr double kTangencySlack = 1e-7;
-
 // Everything a Dubins answer must satisfy on its own: it ends on the goal, never curves more
 // than 1/R, is as long as distance() says, and no word of the independent solver is shorter.
-void checkAnswer(const DubinsSolver& solver, const test::StatePair& p, Tally& tally,
-                 Strictness strictness = Strictness::equal) {
+void checkDubinsAnswer(const DubinsSolver& solver, const test::StatePair& p, DubinsTally& tally,
+                       test::Strictness strictness = test::Strictness::equal) {
   const double r = solver.turningRadius();
   const Primitive prim = solver.primitive(p.from, p.to);
   const Path samples = samplePrimitive(prim, 0.05 * r);
@@ -74,9 +63,9 @@ void checkAnswer(const DubinsSolver& solver, const test::StatePair& p, Tally& ta
   for (const auto& s : samples) max_curvature = std::max(max_curvature, std::abs(s.curvature));
   const double length = prim.length();
   const double brute = test::independentDubinsLength(p.from, p.to, r);
-  const bool as_brute = strictness == Strictness::equal
+  const bool as_brute = strictness == test::Strictness::equal
                             ? test::relativeGap(length, brute, r) <= 1e-9
-                            : length <= brute + kTangencySlack * std::max(r, brute);
+                            : length <= brute + test::kTangencySlack * std::max(r, brute);
   const bool ok = miss <= 1e-9 && yaw_miss <= 1e-9 && max_curvature <= 1.0 / r + 1e-9 &&
                   test::relativeGap(length, solver.distance(p.from, p.to), r) <= 1e-12 &&
                   as_brute && std::isfinite(length);
@@ -87,8 +76,8 @@ void checkAnswer(const DubinsSolver& solver, const test::StatePair& p, Tally& ta
                   << " m / " << yaw_miss << " rad, max curvature " << max_curvature;
 }
 
-void compareWithOmpl(const std::vector<test::StatePair>& pairs, double r, Tally& tally,
-                     Strictness strictness = Strictness::equal) {
+void compareDubinsWithOmpl(const std::vector<test::StatePair>& pairs, double r, DubinsTally& tally,
+                           test::Strictness strictness = test::Strictness::equal) {
   const DubinsSolver solver(r);
   const ob::DubinsStateSpace space(r);
   const auto answers = test::askInChildren(
@@ -96,17 +85,17 @@ void compareWithOmpl(const std::vector<test::StatePair>& pairs, double r, Tally&
   tally.pairs += pairs.size();
   tally.aborted += answers.aborted.size();
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    checkAnswer(solver, pairs[i], tally, strictness);  // includes the independent solver
+    checkDubinsAnswer(solver, pairs[i], tally, strictness);  // includes the independent solver
     if (!answers.answered[i]) continue;
     const double ours = solver.distance(pairs[i].from, pairs[i].to);
     const double theirs = answers.values[i][0];
     if (test::relativeGap(ours, theirs, r) <= 1e-9) continue;
-    if (strictness == Strictness::no_longer &&
-        ours < theirs + kTangencySlack * std::max(r, theirs)) {
+    if (strictness == test::Strictness::no_longer &&
+        ours < theirs + test::kTangencySlack * std::max(r, theirs)) {
       tally.shorter_than_ompl += ours < theirs;  // ours ends on the goal (checked above)
       continue;
     }
-    if (omplEndError(answers.values[i], pairs[i], r) > 1e-9) {
+    if (omplDubinsEndError(answers.values[i], pairs[i], r) > 1e-9) {
       ++tally.ompl_inexact;  // ours is exact and passed the independent check above
       continue;
     }
@@ -116,7 +105,7 @@ void compareWithOmpl(const std::vector<test::StatePair>& pairs, double r, Tally&
   }
 }
 
-void report(const char* what, const Tally& t) {
+void reportDubins(const char* what, const DubinsTally& t) {
   std::cout << "[ dubins   ] " << what << ": " << t.pairs << " pairs, OMPL aborted on " << t.aborted
             << " (checked against the independent solver instead), OMPL inexact on "
             << t.ompl_inexact << " (its path misses the goal by more than 1e-9), ours shorter on "
@@ -125,27 +114,28 @@ void report(const char* what, const Tally& t) {
 }
 
 TEST(DubinsSolverReference, HundredThousandRandomPairsMatchOmplAndAnIndependentSolver) {
-  Tally tally;
+  DubinsTally tally;
   unsigned seed = 1;
-  for (double r : kRadii) compareWithOmpl(test::randomPairs(kPairsPerRadius, r, seed++), r, tally);
-  report("random", tally);
+  for (double r : test::kRadii)
+    compareDubinsWithOmpl(test::randomPairs(test::kPairsPerRadius, r, seed++), r, tally);
+  reportDubins("random", tally);
   EXPECT_EQ(tally.pairs, 100000u);
   EXPECT_EQ(tally.failures, 0u);
 }
 
 TEST(DubinsSolverReference, TangentAlignedAndDegeneratePairsGiveFiniteCorrectAnswers) {
-  Tally tally;
-  for (double r : kRadii)
-    compareWithOmpl(test::specialPairs(r, 7), r, tally, Strictness::no_longer);
-  report("special", tally);
+  DubinsTally tally;
+  for (double r : test::kRadii)
+    compareDubinsWithOmpl(test::specialPairs(r, 7), r, tally, test::Strictness::no_longer);
+  reportDubins("special", tally);
   EXPECT_EQ(tally.failures, 0u);
 }
 
 TEST(DubinsSolverReference, IssuePairAnswersWhereverOmplDoes) {
   const test::StatePair p{{51.7337, 69.9635, -1.00543}, {84.6670, 22.6961, 2.98928}};
   const DubinsSolver solver(1.5);
-  Tally tally;
-  checkAnswer(solver, p, tally);
+  DubinsTally tally;
+  checkDubinsAnswer(solver, p, tally);
   EXPECT_EQ(tally.failures, 0u);
 }
 

@@ -12,6 +12,18 @@
 
 namespace tp::test {
 
+// The radii and the number of random pairs each steering solver is checked on against OMPL.
+inline constexpr double kRadii[] = {0.5, 1.5, 3.0, 10.0};
+inline constexpr std::size_t kPairsPerRadius = 25000;  // 100 000 in all
+
+// Random pairs must agree with the references to 1e-9. Degenerate ones sit where rounding of
+// the inputs decides between a tiny path and a full loop (a goal 1e-12 m to the side), or
+// where two circles touch and the length has a square-root singularity (an input rounded by
+// 1e-16 moves it by 1e-8): there ours must be a valid path (it ends on the goal to 1e-9) that no
+// reference beats by more than that conditioning, 1e-7.
+enum class Strictness { equal, no_longer };
+inline constexpr double kTangencySlack = 1e-7;
+
 struct StatePair {
   Pose2 from, to;
 };

@@ -19,9 +19,6 @@ namespace {
 
 namespace ob = ompl::base;
 
-constexpr double kRadii[] = {0.5, 1.5, 3.0, 10.0};
-constexpr std::size_t kPairsPerRadius = 25000;  // 100 000 in all
-
 // OMPL's answer: length in m, the index of its word in reedsSheppPathType, the five
 // normalised segment lengths.
 test::OracleAnswer omplReedsShepp(const ob::ReedsSheppStateSpace& space, const test::StatePair& p) {
@@ -44,7 +41,7 @@ test::OracleAnswer omplReedsShepp(const ob::ReedsSheppStateSpace& space, const t
 }
 
 // How far OMPL's own path ends from the goal.
-double omplEndError(const test::OracleAnswer& a, const test::StatePair& p, double r) {
+double omplReedsSheppEndError(const test::OracleAnswer& a, const test::StatePair& p, double r) {
   Pose2 q = p.from;
   const auto* types = ob::ReedsSheppStateSpace::reedsSheppPathType[int(a[1])];
   for (int i = 0; i < 5; ++i) {
@@ -58,21 +55,16 @@ double omplEndError(const test::OracleAnswer& a, const test::StatePair& p, doubl
 
 Pose2 flipped(const Pose2& p) { return {p.x, p.y, p.yaw + M_PI}; }
 
-struct Tally {
+struct ReedsSheppTally {
   std::size_t pairs = 0, aborted = 0, aborted_checked_by_neighbour = 0, ompl_inexact = 0,
               shorter_than_ompl = 0, failures = 0;
 };
 
-// As for Dubins: random pairs must match to 1e-9; on degenerate ones, where rounding of the
-// inputs decides the word, ours must be valid and no valid reference may be shorter.
-enum class Strictness { equal, no_longer };
-constexpr double kTangencySlack = 1e-7;  // see dubins_reference_test.cpp
-
 // What a Reeds-Shepp answer must satisfy on its own: it ends on the goal, curves at most 1/R,
 // has the length distance() says, and is no longer than the forward Dubins path or the
 // all-reverse one (both are Reeds-Shepp paths).
-void checkAnswer(const ReedsSheppSolver& solver, const test::StatePair& p, Tally& tally,
-                 Strictness strictness) {
+void checkReedsSheppAnswer(const ReedsSheppSolver& solver, const test::StatePair& p,
+                           ReedsSheppTally& tally, test::Strictness strictness) {
   const double r = solver.turningRadius();
   const Primitive prim = solver.primitive(p.from, p.to);
   const Path samples = samplePrimitive(prim, 0.05 * r);
@@ -85,7 +77,7 @@ void checkAnswer(const ReedsSheppSolver& solver, const test::StatePair& p, Tally
   const double forward = DubinsSolver(r).distance(p.from, p.to);
   const double backward = test::independentDubinsLength(flipped(p.from), flipped(p.to), r);
   const double slack =
-      (strictness == Strictness::equal ? 1e-9 : kTangencySlack) * std::max(r, length);
+      (strictness == test::Strictness::equal ? 1e-9 : test::kTangencySlack) * std::max(r, length);
   const bool ok = miss <= 1e-9 && yaw_miss <= 1e-9 && max_curvature <= 1.0 / r + 1e-9 &&
                   test::relativeGap(length, solver.distance(p.from, p.to), r) <= 1e-12 &&
                   length <= forward + slack && length <= backward + slack && std::isfinite(length);
@@ -97,8 +89,9 @@ void checkAnswer(const ReedsSheppSolver& solver, const test::StatePair& p, Tally
                   << " rad, max curvature " << max_curvature;
 }
 
-void compareWithOmpl(const std::vector<test::StatePair>& pairs, double r, Tally& tally,
-                     Strictness strictness = Strictness::equal) {
+void compareReedsSheppWithOmpl(const std::vector<test::StatePair>& pairs, double r,
+                               ReedsSheppTally& tally,
+                               test::Strictness strictness = test::Strictness::equal) {
   const ReedsSheppSolver solver(r);
   const ob::ReedsSheppStateSpace space(r);
   const auto answers = test::askInChildren(
@@ -106,17 +99,17 @@ void compareWithOmpl(const std::vector<test::StatePair>& pairs, double r, Tally&
   tally.pairs += pairs.size();
   tally.aborted += answers.aborted.size();
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    checkAnswer(solver, pairs[i], tally, strictness);
+    checkReedsSheppAnswer(solver, pairs[i], tally, strictness);
     if (!answers.answered[i]) continue;
     const double ours = solver.distance(pairs[i].from, pairs[i].to);
     const double theirs = answers.values[i][0];
     if (test::relativeGap(ours, theirs, r) <= 1e-9) continue;
-    if (strictness == Strictness::no_longer &&
-        ours < theirs + kTangencySlack * std::max(r, theirs)) {
+    if (strictness == test::Strictness::no_longer &&
+        ours < theirs + test::kTangencySlack * std::max(r, theirs)) {
       tally.shorter_than_ompl += ours < theirs;  // ours ends on the goal (checked above)
       continue;
     }
-    if (omplEndError(answers.values[i], pairs[i], r) > 1e-9) {
+    if (omplReedsSheppEndError(answers.values[i], pairs[i], r) > 1e-9) {
       ++tally.ompl_inexact;
       continue;
     }
@@ -142,7 +135,7 @@ void compareWithOmpl(const std::vector<test::StatePair>& pairs, double r, Tally&
   }
 }
 
-void report(const char* what, const Tally& t) {
+void reportReedsShepp(const char* what, const ReedsSheppTally& t) {
   std::cout << "[ reeds_shepp ] " << what << ": " << t.pairs << " pairs, OMPL aborted on "
             << t.aborted << " (" << t.aborted_checked_by_neighbour
             << " of them checked against OMPL on a pair 1e-7 m away), OMPL inexact on "
@@ -152,19 +145,20 @@ void report(const char* what, const Tally& t) {
 }
 
 TEST(ReedsSheppSolverReference, HundredThousandRandomPairsMatchOmpl) {
-  Tally tally;
+  ReedsSheppTally tally;
   unsigned seed = 11;
-  for (double r : kRadii) compareWithOmpl(test::randomPairs(kPairsPerRadius, r, seed++), r, tally);
-  report("random", tally);
+  for (double r : test::kRadii)
+    compareReedsSheppWithOmpl(test::randomPairs(test::kPairsPerRadius, r, seed++), r, tally);
+  reportReedsShepp("random", tally);
   EXPECT_EQ(tally.pairs, 100000u);
   EXPECT_EQ(tally.failures, 0u);
 }
 
 TEST(ReedsSheppSolverReference, TangentAlignedAndDegeneratePairsGiveFiniteCorrectAnswers) {
-  Tally tally;
-  for (double r : kRadii)
-    compareWithOmpl(test::specialPairs(r, 17), r, tally, Strictness::no_longer);
-  report("special", tally);
+  ReedsSheppTally tally;
+  for (double r : test::kRadii)
+    compareReedsSheppWithOmpl(test::specialPairs(r, 17), r, tally, test::Strictness::no_longer);
+  reportReedsShepp("special", tally);
   EXPECT_EQ(tally.failures, 0u);
 }
 

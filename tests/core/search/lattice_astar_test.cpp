@@ -12,7 +12,7 @@
 namespace tp::search {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBlocked = std::numeric_limits<double>::infinity();
 
 // Integer edge costs >= the Euclidean length (so the heuristic is admissible and every g is an
 // exact integer: the two searches' optima compare with ==): ceil(length) plus the weight of the
@@ -52,7 +52,7 @@ TEST(LatticeAStar, FindsTheBoostDijkstraOptimumOnRandomLatticesWithObstaclesAndT
     std::uniform_int_distribution<int> coord(-8, 8), heading(0, lattice.headings().size() - 1);
     auto randomState = [&] { return LatticeState{coord(rng), coord(rng), heading(rng)}; };
     IntegerCosts cost;
-    for (int k = 0; k < 25; ++k) cost.weight[{coord(rng), coord(rng)}] = rng() % 3 ? kInf : 5.0;
+    for (int k = 0; k < 25; ++k) cost.weight[{coord(rng), coord(rng)}] = rng() % 3 ? kBlocked : 5.0;
     const LatticeState start = randomState();
     std::vector<LatticeGoal> goals;
     for (int k = 1 + trial % 3; k > 0; --k) goals.push_back({randomState(), double(rng() % 12)});

@@ -21,8 +21,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 
-std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
-
 std::string readText(const fs::path& f) {
   std::ifstream in(f);
   std::stringstream s;
@@ -60,7 +58,7 @@ TEST(BenchCli, ShardsMergeToTheUnshardedRunAndATrialReproducesItsRow) {
   } else {
     fs::create_directories(work);
     auto run = [&](const std::string& args) {
-      const auto r = test::runCommand(tplan(args));
+      const auto r = test::runCommand(test::tplan(args));
       EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
       return r;
     };
@@ -79,8 +77,8 @@ TEST(BenchCli, ShardsMergeToTheUnshardedRunAndATrialReproducesItsRow) {
   EXPECT_EQ(jsonl(work / "shard0" / "trials.jsonl").size(), 2u);
   EXPECT_TRUE(fs::exists(work / "merged" / "runs" / "0-1-hybrid" / "trajectory.csv"));
   // A shard alone is not the whole run.
-  EXPECT_EQ(test::runCommand(
-                tplan("bench-merge --compare " + full.string() + " " + (work / "shard0").string()))
+  EXPECT_EQ(test::runCommand(test::tplan("bench-merge --compare " + full.string() + " " +
+                                         (work / "shard0").string()))
                 .exit_code,
             1);
 
@@ -125,7 +123,7 @@ TEST(BenchCli, ShardsMergeToTheUnshardedRunAndATrialReproducesItsRow) {
                           row["planner"].get<std::string>();
   EXPECT_EQ(key, "0:1:rrt_star_geom");
   const auto r = test::runCommand(
-      tplan("bench " + config + " --trial " + key + " --out " + (dir / "one").string()));
+      test::tplan("bench " + config + " --trial " + key + " --out " + (dir / "one").string()));
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
   const json again = json::parse(readText(dir / "one" / "row.json"));
   EXPECT_EQ(withoutMeasured(again), withoutMeasured(row));
@@ -143,8 +141,8 @@ TEST(BenchCli, ShardsMergeToTheUnshardedRunAndATrialReproducesItsRow) {
 TEST(BenchCliAlone, ATrialPastItsWallClockLimitIsATimeoutAndTheRunGoesOn) {
   test::TempDir dir;
   const auto config = dir.write("t.yaml", test::tinyBench("", 1, 1, 0.01));
-  const auto r = test::runCommand(
-      tplan("bench " + config.string() + " --out " + (dir / "out").string() + " --jobs 2 --quiet"));
+  const auto r = test::runCommand(test::tplan("bench " + config.string() + " --out " +
+                                              (dir / "out").string() + " --jobs 2 --quiet"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = jsonl(dir / "out" / "trials.jsonl");
   ASSERT_EQ(rows.size(), 2u);
@@ -163,13 +161,13 @@ TEST(BenchCliAlone, BadBenchYamlIsOneErrorWithPositionAndNoOutput) {
   text.replace(text.find("margin_m: 2"), 11, "margn_m: 2");
   const auto config = dir.write("bad.yaml", text);
   const auto r = test::runCommand(
-      tplan("bench " + config.string() + " --out " + (dir / "out").string() + " --quiet"));
+      test::tplan("bench " + config.string() + " --out " + (dir / "out").string() + " --quiet"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:17:3: pairs: unknown key 'margn_m'; did you mean "
                                "'margin_m'?"));
   EXPECT_FALSE(fs::exists(dir / "out"));
-  const auto shard = test::runCommand(
-      tplan("bench " + dir.write("ok.yaml", test::tinyBench()).string() + " --shard 2/2 --quiet"));
+  const auto shard = test::runCommand(test::tplan(
+      "bench " + dir.write("ok.yaml", test::tinyBench()).string() + " --shard 2/2 --quiet"));
   EXPECT_EQ(shard.exit_code, 2);
   EXPECT_THAT(shard.err, HasSubstr("--shard 2/2"));
 }
@@ -178,8 +176,8 @@ TEST(BenchCliAlone, BadBenchYamlIsOneErrorWithPositionAndNoOutput) {
 TEST(BenchCliAlone, AWorkerRefusesAConfigThatChangedSinceTheRunStarted) {
   test::TempDir dir;
   const auto config = dir.write("t.yaml", test::tinyBench());
-  const auto r = test::runCommand(
-      tplan("bench " + config.string() + " --trial 0:0:hybrid --config-hash 0123456789abcdef"));
+  const auto r = test::runCommand(test::tplan(
+      "bench " + config.string() + " --trial 0:0:hybrid --config-hash 0123456789abcdef"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("changed since the run started"));
   EXPECT_THAT(r.err, HasSubstr("the run's 0123456789abcdef"));
@@ -200,18 +198,18 @@ TEST(BenchCliAlone, MergeRejectsAMissingOrDoubledShardAndWritesNothing) {
   }
   const std::string s0 = (dir / "s0").string(), s1 = (dir / "s1").string(),
                     s2 = (dir / "s2").string(), out = (dir / "out").string();
-  auto r = test::runCommand(tplan("bench-merge " + s0 + " " + s2 + " --out " + out));
+  auto r = test::runCommand(test::tplan("bench-merge " + s0 + " " + s2 + " --out " + out));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("missing shard 1/3"));
   r = test::runCommand(
-      tplan("bench-merge " + s0 + " " + s1 + " " + s1 + " " + s2 + " --out " + out));
+      test::tplan("bench-merge " + s0 + " " + s1 + " " + s1 + " " + s2 + " --out " + out));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("shard 1/3 is given twice"));
   EXPECT_FALSE(fs::exists(dir / "out"));
-  r = test::runCommand(tplan("bench-merge " + s2 + " " + s0 + " " + s1 + " --out " + out));
+  r = test::runCommand(test::tplan("bench-merge " + s2 + " " + s0 + " " + s1 + " --out " + out));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(jsonl(dir / "out" / "trials.jsonl").size(), 6u);
-  r = test::runCommand(tplan("bench-merge " + (dir / "nothing").string() + " --out " + out));
+  r = test::runCommand(test::tplan("bench-merge " + (dir / "nothing").string() + " --out " + out));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("summary.json: cannot open the file"));
 }

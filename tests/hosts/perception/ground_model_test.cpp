@@ -1,4 +1,5 @@
 #include "ground_model.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +11,6 @@ namespace tp::perception {
 namespace {
 
 constexpr int kN = 20;  // 2 m x 2 m of 0.1 m cells, origin (0, 0): the map-local frame
-
-bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // A mosaic, hits and a prior, and the ground model over them, as the mapper wires them.
 struct Scene {
@@ -57,7 +56,7 @@ TEST(GroundModel, AFaceAboveObservedGroundIsNotGroundAndItsBandStartsFromTheGrou
   EXPECT_NEAR(*s.model->bandGround(face), 0.05, 1e-6);
   EXPECT_FLOAT_EQ(*s.model->bandGround({9, 10}), 0.0f);
   // The belief shows the ground around it (the prior, which is right here), not the face.
-  EXPECT_TRUE(sameBits(s.model->elevation(face), 0.0f));
+  EXPECT_TRUE(test::sameBits(s.model->elevation(face), 0.0f));
   EXPECT_TRUE(s.model->level({9, 10}));
   EXPECT_FALSE(s.model->level(face));
 }
@@ -78,7 +77,7 @@ TEST(GroundModel, UnobservedCellsAreBoundedByTheirObservedNeighboursOrUnknown) {
   // 4/5 of the way to node (1, 2), which no ground cell reaches, and (5, 12) lies beyond both.
   const double node = (0.10 + 0.8 * 0.12) / (1.0 + 0.8 + 0.5);
   EXPECT_NEAR(s.model->elevation({5, 9}), 0.1 + 0.2 * node, 1e-6);
-  EXPECT_TRUE(sameBits(s.model->elevation({5, 12}), 0.1f));
+  EXPECT_TRUE(test::sameBits(s.model->elevation({5, 12}), 0.1f));
 }
 
 TEST(GroundModel, ALoneReturnIsNotGround) {
@@ -87,7 +86,7 @@ TEST(GroundModel, ALoneReturnIsNotGround) {
   s.update();
   EXPECT_FALSE(s.model->isGround({10, 10}));
   EXPECT_FALSE(s.model->bandGround({10, 10}));
-  EXPECT_TRUE(sameBits(s.model->elevation({10, 10}), 0.0f));
+  EXPECT_TRUE(test::sameBits(s.model->elevation({10, 10}), 0.0f));
 }
 
 TEST(GroundModel, AStandingClusterNeedsALevelNeighbourThatDoesNotStand) {

@@ -1,4 +1,5 @@
 #include "residual_grid.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +8,6 @@
 
 namespace tp::perception {
 namespace {
-
-bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Nodes every 10 cells; the prior counts as 4 cells.
 ResidualGrid grid() { return ResidualGrid(100, 80, 10, 4.0); }
@@ -63,7 +62,8 @@ TEST(ResidualGrid, WithdrawnContributionsLeaveExactlyZero) {
   g.takeMoved(0.01, moved);
   EXPECT_FALSE(moved.empty());
   for (int iy = 0; iy < 80; ++iy)
-    for (int ix = 0; ix < 100; ++ix) ASSERT_TRUE(sameBits(g.at({ix, iy}), 0.0f)) << ix << "," << iy;
+    for (int ix = 0; ix < 100; ++ix)
+      ASSERT_TRUE(test::sameBits(g.at({ix, iy}), 0.0f)) << ix << "," << iy;
 }
 
 TEST(ResidualGrid, ChangesBelowEpsilonAreNotTold) {

@@ -73,17 +73,6 @@ struct RecordedLog {
   }
 };
 
-bool sameBits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void overwrite(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
 }
@@ -99,10 +88,10 @@ TEST(SensorLog, RoundTripIsBitIdentical) {
   for (std::size_t i = 0; i < log.scans.size(); ++i) {
     const LidarScan want = log.scans[i];
     const LidarScan got = r.scan(i);
-    EXPECT_TRUE(sameBits(got.stamp_s, want.stamp_s)) << i;
+    EXPECT_TRUE(test::sameBits(got.stamp_s, want.stamp_s)) << i;
     for (int k = 0; k < 16; ++k)
-      EXPECT_TRUE(
-          sameBits(got.sensor_to_world.matrix().data()[k], want.sensor_to_world.matrix().data()[k]))
+      EXPECT_TRUE(test::sameBits(got.sensor_to_world.matrix().data()[k],
+                                 want.sensor_to_world.matrix().data()[k]))
           << "scan " << i << " pose entry " << k;
     ASSERT_EQ(got.cloud.size(), want.cloud.size()) << i;
     EXPECT_EQ(got.cloud.width, want.cloud.width);
@@ -122,12 +111,12 @@ TEST(SensorLog, RoundTripIsBitIdentical) {
     const LoggedPose &a = r.poses()[i], &b = log.poses[i];
     for (auto m : {&LoggedPose::stamp_s, &LoggedPose::x, &LoggedPose::y, &LoggedPose::yaw,
                    &LoggedPose::z, &LoggedPose::pitch, &LoggedPose::roll, &LoggedPose::speed_mps})
-      EXPECT_TRUE(sameBits(a.*m, b.*m)) << "pose " << i << ": " << a.*m << " vs " << b.*m;
+      EXPECT_TRUE(test::sameBits(a.*m, b.*m)) << "pose " << i << ": " << a.*m << " vs " << b.*m;
   }
 
   ASSERT_EQ(r.soil().size(), log.soil.size());
   for (std::size_t i = 0; i < log.soil.size(); ++i) {
-    EXPECT_TRUE(sameBits(r.soil()[i].stamp_s, log.soil[i].stamp_s));
+    EXPECT_TRUE(test::sameBits(r.soil()[i].stamp_s, log.soil[i].stamp_s));
     EXPECT_EQ(r.soil()[i].labels, log.soil[i].labels) << "sighting " << i;
   }
   ASSERT_TRUE(r.soilGrid().has_value());
@@ -166,7 +155,7 @@ TEST(SensorLog, RefusesNonEmptyDirectoryButTakesAnEmptyOne) {
   TempDir tmp;
   tmp.write("busy/old.txt", "keep me");
   expectInputError([&] { SensorLogWriter w(tmp / "busy"); }, {(tmp / "busy").string()});
-  EXPECT_EQ(slurp(tmp / "busy" / "old.txt"), "keep me");
+  EXPECT_EQ(test::fileText(tmp / "busy" / "old.txt"), "keep me");
 
   fs::create_directories(tmp / "empty");
   {
@@ -199,7 +188,7 @@ TEST(SensorLog, ManifestCountDisagreeingWithCsvIsAnError) {
   TempDir tmp;
   const fs::path dir = tmp / "log";
   const RecordedLog log(dir, 2);
-  nlohmann::json m = nlohmann::json::parse(slurp(dir / "manifest.json"));
+  nlohmann::json m = nlohmann::json::parse(test::fileText(dir / "manifest.json"));
   m["scans"]["count"] = 3;
   overwrite(dir / "manifest.json", m.dump());
   expectInputError([&] { SensorLogReader r(dir); },
@@ -221,7 +210,7 @@ TEST(SensorLog, BadCsvRowNamesFileAndLine) {
   TempDir tmp;
   const fs::path dir = tmp / "log";
   const RecordedLog log(dir, 1);
-  std::string poses = slurp(dir / "poses.csv");
+  std::string poses = test::fileText(dir / "poses.csv");
   poses.replace(poses.find(",2.5\n"), 4, ",2.5x");  // the first row, line 2
   overwrite(dir / "poses.csv", poses);
   expectInputError([&] { SensorLogReader r(dir); },

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "analytic_scene.hpp"
+#include "test_support.hpp"
 #include "tp/diagnostics.hpp"
 
 namespace tp::perception {
@@ -47,14 +48,12 @@ MappingParams everyScan() {
   return p;
 }
 
-bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
 // The bounding box of the cells whose bits differ.
 CellRegion diff(const FloatLayer& before, const FloatLayer& after) {
   CellRegion r;
   for (int iy = 0; iy < before.ny(); ++iy)
     for (int ix = 0; ix < before.nx(); ++ix)
-      if (!sameBits(before(ix, iy), after(ix, iy))) r = r.united(CellRegion::cell({ix, iy}));
+      if (!test::sameBits(before(ix, iy), after(ix, iy))) r = r.united(CellRegion::cell({ix, iy}));
   return r;
 }
 
@@ -117,7 +116,7 @@ TEST(TerrainMapper, APlaneFromSeveralScansConvergesToTheTrueHeights) {
       if (!m.observed(c)) {
         if (!nearObserved(ix, iy)) {
           ++kept;
-          EXPECT_TRUE(sameBits(elevation[c], 0.0f)) << ix << "," << iy;  // the prior
+          EXPECT_TRUE(test::sameBits(elevation[c], 0.0f)) << ix << "," << iy;  // the prior
         } else if (elevation[c] != 0.0f) {
           // Corrected by the ground around (the plane's residual to a flat prior is the plane).
           ++corrected;
@@ -352,8 +351,8 @@ TEST(TerrainMapper, UnobservedCellsKeepThePriorBitForBit) {
       (far ? kept : blind)++;
       const auto& e0 = layer(before, layers::kElevation);
       const auto& o0 = layer(before, layers::kOccupancy);
-      ASSERT_TRUE(sameBits(elevation(ix, iy), e0(ix, iy))) << ix << "," << iy;
-      ASSERT_TRUE(sameBits(occ(ix, iy), o0(ix, iy))) << ix << "," << iy;
+      ASSERT_TRUE(test::sameBits(elevation(ix, iy), e0(ix, iy))) << ix << "," << iy;
+      ASSERT_TRUE(test::sameBits(occ(ix, iy), o0(ix, iy))) << ix << "," << iy;
     }
   EXPECT_GT(kept, 30000);
   EXPECT_GT(blind, 500);
@@ -539,7 +538,7 @@ TEST(TerrainMapper, TiledRegionsCoverTheSameCellsAsOneBox) {
     EXPECT_LT(tiled_cells, regionOf(ca, layers::kElevation).cellCount());
     for (int iy = 0; iy < 200; ++iy)
       for (int ix = 0; ix < 300; ++ix) {
-        if (sameBits(e0(ix, iy), e1(ix, iy))) continue;
+        if (test::sameBits(e0(ix, iy), e1(ix, iy))) continue;
         bool covered = false;
         for (const MapChange& c : cb)
           covered |= c.layer == layers::kElevation && c.region.contains({ix, iy});

@@ -15,8 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string tplan(const std::string& args) { return std::string(TP_TPLAN) + " " + args; }
-
 // The simulator tests' 30 m x 16 m world of loam (replay_fixtures.hpp).
 fs::path smallScenario(const tp::test::TempDir& dir) {
   return dir.write("world.yaml", test::worldConfig());
@@ -26,12 +24,13 @@ TEST(ReplayCli, ReplaysARecordedRunToItsRepairsAndWritesItsOutputs) {
   tp::test::TempDir dir;
   const fs::path config = smallScenario(dir);
   const auto run = tp::test::runCommand(
-      tplan("run " + config.string() + " --quiet --record " + (dir / "log").string()));
+      test::tplan("run " + config.string() + " --quiet --record " + (dir / "log").string()));
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const auto live = nlohmann::json::parse(run.out);
   const fs::path out = dir / "replay";
-  const auto r = tp::test::runCommand(tplan("replay " + (dir / "log").string() + " --config " +
-                                            config.string() + " --out " + out.string()));
+  const auto r =
+      tp::test::runCommand(test::tplan("replay " + (dir / "log").string() + " --config " +
+                                       config.string() + " --out " + out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   EXPECT_EQ(summary, nlohmann::json::parse(r.out));
@@ -59,18 +58,18 @@ TEST(ReplayCli, BadInputExits2WithTheFileNamed) {
   tp::test::TempDir dir;
   const fs::path config = smallScenario(dir);
   const auto missing = tp::test::runCommand(
-      tplan("replay " + (dir / "nothing").string() + " --config " + config.string()));
+      test::tplan("replay " + (dir / "nothing").string() + " --config " + config.string()));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr((dir / "nothing").string()));
   const fs::path bad = dir.write("m.yaml", "format: something-else\n");
   const auto foreign =
-      tp::test::runCommand(tplan("replay " + bad.string() + " --config " + config.string()));
+      tp::test::runCommand(test::tplan("replay " + bad.string() + " --config " + config.string()));
   EXPECT_EQ(foreign.exit_code, 2);
   EXPECT_THAT(foreign.err, HasSubstr("not a replay manifest"));
   const fs::path bad_replay = dir.write(
       "bad_replay.yaml", "include: " + config.string() + "\nreplay: {stale_cloud_timeout_s: -1}\n");
-  const auto range =
-      tp::test::runCommand(tplan("replay " + bad.string() + " --config " + bad_replay.string()));
+  const auto range = tp::test::runCommand(
+      test::tplan("replay " + bad.string() + " --config " + bad_replay.string()));
   EXPECT_EQ(range.exit_code, 2);
   EXPECT_THAT(range.err, HasSubstr("stale_cloud_timeout_s"));
 }

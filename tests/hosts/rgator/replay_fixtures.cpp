@@ -11,7 +11,7 @@
 #include "tp/io/map_source.hpp"
 #include "tp/io/synthetic_terrain.hpp"
 
-namespace tp::rgator::test {
+namespace tp::test {
 
 namespace fs = std::filesystem;
 
@@ -22,8 +22,8 @@ std::string worldConfig(const std::string& extra, bool flat) {
 Loaded::Loaded(const std::string& text) {
   registry.addDirectory(tp::test::pluginDir());
   std::vector<ConfigSection> sections = sim::simSections();
-  sections.push_back(replaySection());
-  sections.push_back(rosSection());
+  sections.push_back(rgator::replaySection());
+  sections.push_back(rgator::rosSection());
   config = loadPipelineConfig(dir.write("replay.yaml", text), registry, sections);
 }
 
@@ -112,4 +112,4 @@ TerrainMap truthWithBoulder(const PipelineConfig& config) {
   return truth;
 }
 
-}  // namespace tp::rgator::test
+}  // namespace tp::test

@@ -12,7 +12,7 @@
 #include "tp/config/pipeline_config.hpp"
 #include "tp/plugins/plugin_registry.hpp"
 
-namespace tp::rgator::test {
+namespace tp::test {
 
 // A 30 m x 16 m world of loam, the Jackal and the paper's hybrid, with iteration budgets and
 // generous clocks so that a run is the same on a loaded machine (the simulator tests' world).
@@ -21,7 +21,7 @@ std::string worldConfig(const std::string& extra = "", bool flat = false);
 
 // A config loaded as `tplan replay` loads it: the simulator's sections, replay: and ros:.
 struct Loaded {
-  tp::test::TempDir dir;
+  TempDir dir;
   PluginRegistry registry;
   PipelineConfig config;
   explicit Loaded(const std::string& text);
@@ -65,4 +65,4 @@ std::filesystem::path lidarData(const std::string& name);
 // Stamps from `from` to `to` (inclusive) every `step`.
 std::vector<double> stamps(double from, double to, double step);
 
-}  // namespace tp::rgator::test
+}  // namespace tp::test

@@ -10,14 +10,11 @@
 #include "replay_manifest.hpp"
 #include "sensor_log.hpp"
 #include "simulation.hpp"
+#include "test_support.hpp"
 #include "tp/io/map_source.hpp"
 
 namespace tp::rgator {
 namespace {
-
-bool sameBits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
 
 void expectSamePlans(const std::vector<onboard::PlanSnapshot>& got,
                      const std::vector<onboard::PlanSnapshot>& want) {
@@ -25,7 +22,7 @@ void expectSamePlans(const std::vector<onboard::PlanSnapshot>& got,
   for (std::size_t i = 0; i < want.size(); ++i) {
     SCOPED_TRACE("plan " + std::to_string(i) + " (" + want[i].action +
                  " at t = " + std::to_string(want[i].t) + ")");
-    EXPECT_TRUE(sameBits(got[i].t, want[i].t)) << got[i].t;
+    EXPECT_TRUE(test::sameBits(got[i].t, want[i].t)) << got[i].t;
     EXPECT_EQ(got[i].action, want[i].action);
     EXPECT_EQ(got[i].trigger, want[i].trigger);
     EXPECT_EQ(got[i].expansions.has_value(), want[i].expansions.has_value());
@@ -35,7 +32,8 @@ void expectSamePlans(const std::vector<onboard::PlanSnapshot>& got,
     ASSERT_EQ(got[i].path.size(), want[i].path.size());
     for (std::size_t k = 0; k < want[i].path.size(); ++k) {
       const Pose2 &a = got[i].path[k].pose, &b = want[i].path[k].pose;
-      ASSERT_TRUE(sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.yaw, b.yaw))
+      ASSERT_TRUE(test::sameBits(a.x, b.x) && test::sameBits(a.y, b.y) &&
+                  test::sameBits(a.yaw, b.yaw))
           << "sample " << k << ": (" << a.x << ", " << a.y << ", " << a.yaw << ") vs (" << b.x
           << ", " << b.y << ", " << b.yaw << ")";
     }

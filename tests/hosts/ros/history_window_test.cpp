@@ -25,7 +25,7 @@ struct Fed {
 // re-seed, so that plans are made all along the drive).
 Fed drive() {
   Fed f;
-  pcl::PointCloud<pcl::PointXYZ> ring = rgator::test::groundRing(0.5, 6.0);
+  pcl::PointCloud<pcl::PointXYZ> ring = test::groundRing(0.5, 6.0);
   ring[0].z = std::numeric_limits<float>::quiet_NaN();
   for (int k = 0; k <= int(kDrive_s * 100); ++k) {
     const double t = 0.01 * k;
@@ -70,8 +70,7 @@ struct Sizes {
 
 // The node's loop on a log that grows: the messages stamped up to a tick (and 50 ms more, in
 // flight) are in before it ticks.
-rgator::ReplayResult feed(const rgator::test::Loaded& l, std::optional<double> keep_s,
-                          Sizes& sizes) {
+rgator::ReplayResult feed(const test::Loaded& l, std::optional<double> keep_s, Sizes& sizes) {
   const rgator::ReplaySettings settings = rgator::ReplaySettings::fromConfig(l.config);
   RosInputs in(RosParams::fromParams(l.config.hostSection("ros")), "test");
   const Fed f = drive();
@@ -96,8 +95,7 @@ rgator::ReplayResult feed(const rgator::test::Loaded& l, std::optional<double> k
 }
 
 TEST(HistoryWindow, ANodeThatForgetsDecidesTheSameAndHoldsOnlyItsWindow) {
-  rgator::test::Loaded l(
-      rgator::test::worldConfig("ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0]}\n", true));
+  test::Loaded l(test::worldConfig("ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0]}\n", true));
   Sizes all, window;
   const rgator::ReplayResult kept = feed(l, std::nullopt, all);
   const rgator::ReplayResult forgot = feed(l, kKeep_s, window);

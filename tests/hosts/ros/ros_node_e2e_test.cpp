@@ -35,14 +35,7 @@ const std::string kTplan = TP_TPLAN;
 // Queues deep enough for a whole test bag: the node keeps every message, whatever the pace.
 const std::string kKeepAll = "cloud_queue: 100000, odom_queue: 1000000";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-json readJson(const fs::path& p) { return json::parse(slurp(p)); }
+json readJson(const fs::path& p) { return json::parse(test::fileText(p)); }
 
 // What the planner decided, plan by plan: when, what, why, how much it searched, every pose.
 // (repair_ms is wall time and differs from run to run.)
@@ -113,7 +106,7 @@ class Listener {
 fs::path runNodeOnBag(const tp::test::TempDir& dir, const fs::path& config, const fs::path& bag,
                       const std::string& rate, Published* published = nullptr) {
   test::PrivateRosMaster master(dir / "ros");
-  EXPECT_TRUE(master.up()) << slurp(dir / "ros" / "master.err");
+  EXPECT_TRUE(master.up()) << test::fileText(dir / "ros" / "master.err");
   std::optional<Listener> listener;
   if (published) listener.emplace(*published);
   const fs::path out = dir / "node";
@@ -123,14 +116,14 @@ fs::path runNodeOnBag(const tp::test::TempDir& dir, const fs::path& config, cons
   test::ChildProcess play({"rosbag", "play", "--wait-for-subscribers", "-q", "-r", rate,
                            "--queue=100000", bag.string()},
                           dir / "play.out", dir / "play.err");
-  EXPECT_EQ(play.wait(240), 0) << slurp(dir / "play.err");
-  EXPECT_EQ(node.wait(240), 0) << slurp(dir / "node.err");
+  EXPECT_EQ(play.wait(240), 0) << test::fileText(dir / "play.err");
+  EXPECT_EQ(node.wait(240), 0) << test::fileText(dir / "node.err");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last messages in flight
   return out;
 }
 
 TEST(RosNode, ABagPlayedOverALiveMasterCommitsThePlansOfItsReplay) {
-  rgator::test::Loaded l(test::boulderScenario());
+  test::Loaded l(test::boulderScenario());
   test::recordBoulderRun(l, l.dir / "log");
   rgator::RosParams exact;
   exact.sensor_pose_topic = "/tplan/sensor_pose";
@@ -145,7 +138,7 @@ TEST(RosNode, ABagPlayedOverALiveMasterCommitsThePlansOfItsReplay) {
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
 
   const fs::path node = runNodeOnBag(l.dir, config, l.dir / "run.bag", "3");
-  ASSERT_TRUE(fs::exists(node / "plans.json")) << slurp(l.dir / "node.err");
+  ASSERT_TRUE(fs::exists(node / "plans.json")) << test::fileText(l.dir / "node.err");
   const json want = readJson(l.dir / "replay" / "plans.json");
   expectSamePlans(readJson(node / "plans.json"), want);
   EXPECT_GE(want.size(), 2u);  // a seed and at least one repair or re-seed
@@ -160,7 +153,7 @@ TEST(RosNode, ABagPlayedOverALiveMasterCommitsThePlansOfItsReplay) {
 void writeFaultyBag(const fs::path& path) {
   rosbag::Bag b;
   b.open(path.string(), rosbag::bagmode::Write);
-  const pcl::PointCloud<pcl::PointXYZ> ring = rgator::test::groundRing(0.5, 6.0);
+  const pcl::PointCloud<pcl::PointXYZ> ring = test::groundRing(0.5, 6.0);
   const auto at = [](double t) { return ros::Time(1.0 + t); };
   for (int k = 0; k <= 800; ++k) {
     const double t = 0.01 * k;
@@ -201,7 +194,7 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
   tp::test::TempDir dir;
   const fs::path config = dir.write(
       "ros.yaml",
-      rgator::test::worldConfig(
+      test::worldConfig(
           "ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0], cloud_wait_s: 10, " + kKeepAll + "}\n",
           true));
   writeFaultyBag(dir / "faults.bag");
@@ -217,7 +210,7 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
 
   Published published;
   const fs::path node = runNodeOnBag(dir, config, dir / "faults.bag", "4", &published);
-  ASSERT_TRUE(fs::exists(node / "summary.json")) << slurp(dir / "node.err");
+  ASSERT_TRUE(fs::exists(node / "summary.json")) << test::fileText(dir / "node.err");
   const json got = readJson(node / "summary.json");
   EXPECT_EQ(eventsOf(got), eventsOf(want));
   for (const char* k : {"delivered", "integrated", "bad", "empty", "points", "non_finite_dropped"})
@@ -227,7 +220,8 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
   EXPECT_EQ(got["clouds"]["non_finite_dropped"], 5);
   expectSamePlans(readJson(node / "plans.json"), readJson(dir / "replay" / "plans.json"));
   // The stale spell is one stop the node commanded, in ticks.csv as in the replay's.
-  EXPECT_EQ(slurp(node / "ticks.csv").size(), slurp(dir / "replay" / "ticks.csv").size());
+  EXPECT_EQ(test::fileText(node / "ticks.csv").size(),
+            test::fileText(dir / "replay" / "ticks.csv").size());
 
   // What it published: paths, an empty one for the stale spell's stop and the committed path
   // again after it; the cost grid over the map's 300 x 160 cells; a profile per tick.
@@ -263,11 +257,11 @@ TEST(RosNode, SensorFaultsOverTheWireAreTheReplaysEventsAndNoneEndsTheNode) {
 TEST(RosNode, LiveWithoutWaitingForCloudsItStillTakesThemAndStopsForTheGap) {
   tp::test::TempDir dir;
   const fs::path config = dir.write(
-      "ros.yaml", rgator::test::worldConfig(
-                      "ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0], " + kKeepAll + "}\n", true));
+      "ros.yaml",
+      test::worldConfig("ros: {sensor_extrinsic: [0, 0, 0.5, 0, 0, 0], " + kKeepAll + "}\n", true));
   writeFaultyBag(dir / "faults.bag");
   const fs::path node = runNodeOnBag(dir, config, dir / "faults.bag", "2");
-  ASSERT_TRUE(fs::exists(node / "summary.json")) << slurp(dir / "node.err");
+  ASSERT_TRUE(fs::exists(node / "summary.json")) << test::fileText(dir / "node.err");
   const json got = readJson(node / "summary.json");
   EXPECT_EQ(got["outcome"], "completed");
   // 81 stamps, 31 of them in the gap: 50 clouds, the last perhaps after the last tick; one
@@ -275,7 +269,8 @@ TEST(RosNode, LiveWithoutWaitingForCloudsItStillTakesThemAndStopsForTheGap) {
   EXPECT_EQ(got["clouds"]["bad"], 1);
   EXPECT_GE(got["clouds"]["delivered"].get<int>(), 49);
   EXPECT_LE(got["clouds"]["delivered"].get<int>(), 50);
-  if (HasFailure()) ADD_FAILURE() << "the node said:\n" << slurp(dir / "node.err") << got.dump(1);
+  if (HasFailure())
+    ADD_FAILURE() << "the node said:\n" << test::fileText(dir / "node.err") << got.dump(1);
   EXPECT_GE(readJson(node / "plans.json").size(), 1u);
   std::vector<std::string> kinds;
   for (const json& e : got.at("events")) kinds.push_back(e.at("kind"));
@@ -285,7 +280,7 @@ TEST(RosNode, LiveWithoutWaitingForCloudsItStillTakesThemAndStopsForTheGap) {
 
 TEST(RosNode, WithoutAMasterItSaysWhereItLookedAndExits2) {
   tp::test::TempDir d;
-  const fs::path config = d.write("c.yaml", rgator::test::worldConfig("", true));
+  const fs::path config = d.write("c.yaml", test::worldConfig("", true));
   const std::string uri = "http://127.0.0.1:" + std::to_string(test::freeTcpPort());
   const tp::test::CommandResult r =
       tp::test::runCommand("ROS_MASTER_URI=" + uri + " ROS_HOME=" + d.path().string() + " " +

@@ -18,7 +18,7 @@
 
 extern char** environ;
 
-namespace tp::ros1::test {
+namespace tp::test {
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& out,
                            const std::filesystem::path& err) {
@@ -100,4 +100,4 @@ PrivateRosMaster::PrivateRosMaster(const std::filesystem::path& dir) {
   }
 }
 
-}  // namespace tp::ros1::test
+}  // namespace tp::test

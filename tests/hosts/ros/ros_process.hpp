@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace tp::ros1::test {
+namespace tp::test {
 
 // A child process with stdout and stderr in files, killed (SIGTERM, then SIGKILL) if it is
 // still running when the object goes: the ROS tests' master, node and bag player.
@@ -48,4 +48,4 @@ class PrivateRosMaster {
   bool up_ = false;
 };
 
-}  // namespace tp::ros1::test
+}  // namespace tp::test

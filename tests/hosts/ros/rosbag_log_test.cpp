@@ -41,16 +41,16 @@ void expectBagError(const fs::path& bag, const rgator::RosParams& p, const std::
 class ExportedBag : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    loaded_ = new rgator::test::Loaded(test::boulderScenario());
+    loaded_ = new test::Loaded(test::boulderScenario());
     test::recordBoulderRun(*loaded_, loaded_->dir / "log");
     writeBagFromLog(loaded_->dir / "log", loaded_->dir / "run.bag", exactPoses());
   }
   static void TearDownTestSuite() { delete loaded_; }
   static fs::path log() { return loaded_->dir / "log"; }
   static fs::path bag() { return loaded_->dir / "run.bag"; }
-  static rgator::test::Loaded* loaded_;
+  static test::Loaded* loaded_;
 };
-rgator::test::Loaded* ExportedBag::loaded_ = nullptr;
+test::Loaded* ExportedBag::loaded_ = nullptr;
 
 TEST_F(ExportedBag, ReadsBackAsTheRecordedInputs) {
   const rgator::ReplayLog native = rgator::readNativeLog(log());

@@ -7,7 +7,7 @@
 #include "simulation.hpp"
 #include "test_support.hpp"
 
-namespace tp::ros1::test {
+namespace tp::test {
 
 std::string boulderScenario() {
   return tp::test::smallJackalScenario("0.3", "{oracle: false, initial_scans: 4}") +
@@ -15,8 +15,8 @@ std::string boulderScenario() {
          "mapping: {max_range_m: 8, clearing_range_m: 8}\n";
 }
 
-void recordBoulderRun(const rgator::test::Loaded& l, const std::filesystem::path& log_dir) {
-  const TerrainMap truth = rgator::test::truthWithBoulder(l.config);
+void recordBoulderRun(const test::Loaded& l, const std::filesystem::path& log_dir) {
+  const TerrainMap truth = test::truthWithBoulder(l.config);
   const sim::Simulation sim(l.config, l.registry, truth);
   sim::RunOptions options;
   options.record_dir = log_dir;
@@ -32,4 +32,4 @@ std::string withPriorAndRos(const std::string& scenario, const std::filesystem::
          "ros: {" + ros + "}\n";
 }
 
-}  // namespace tp::ros1::test
+}  // namespace tp::test

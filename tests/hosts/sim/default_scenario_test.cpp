@@ -15,7 +15,7 @@ namespace {
 // judge's 30 s planning limit, a wall-time figure, is not applied. The sanitizer build is ten
 // times slower; a loaded CI machine must see the same trial. Planning time is measured in the
 // benchmarks (docs/performance.md), not here.
-std::string config() {
+std::string defaultScenarioText() {
   const std::string configs = test::sourceDir() + "/configs/";
   YAML::Node c = YAML::LoadFile(configs + "default.yaml");
   // Its relative paths, from where the copy is written.
@@ -36,7 +36,7 @@ TEST(DefaultScenario, TheJackalReachesItsGoalOverTerrainItMapsAsItDrives) {
   PluginRegistry registry;
   registry.addDirectory(test::pluginDir());
   const PipelineConfig c =
-      loadPipelineConfig(dir.write("default.yaml", config()), registry, simSections());
+      loadPipelineConfig(dir.write("default.yaml", defaultScenarioText()), registry, simSections());
   // The shipped iteration budgets are kept.
   ASSERT_EQ(c.hybrid.integer("repair_slice_iterations"), 384);
   ASSERT_EQ(c.hybrid.integer("reseed_iterations"), 15000);

@@ -3,10 +3,10 @@
 #include "test_support.hpp"
 #include "tp/config/vehicle_file.hpp"
 
-namespace tp::sim::test {
+namespace tp::test {
 
 Vehicle jackal() {
-  return loadVehicleFile(std::filesystem::path(tp::test::sourceDir()) / "configs" / "vehicles" /
+  return loadVehicleFile(std::filesystem::path(sourceDir()) / "configs" / "vehicles" /
                          "jackal.yaml");
 }
 
@@ -26,4 +26,4 @@ TerrainMap truthPlane(int nx, int ny, double res, double a, double b, double k_c
   return m;
 }
 
-}  // namespace tp::sim::test
+}  // namespace tp::test

@@ -3,7 +3,7 @@
 #include "tp/map/terrain_map.hpp"
 #include "tp/vehicle.hpp"
 
-namespace tp::sim::test {
+namespace tp::test {
 
 // The shipped Jackal (configs/vehicles/jackal.yaml).
 Vehicle jackal();
@@ -13,4 +13,4 @@ Vehicle jackal();
 TerrainMap truthPlane(int nx, int ny, double res, double a, double b, double k_c = 1.0e6,
                       double k_phi = 1.0e7, double n = 1.0);
 
-}  // namespace tp::sim::test
+}  // namespace tp::test

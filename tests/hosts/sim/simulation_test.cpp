@@ -17,7 +17,7 @@ namespace {
 
 // A 30 m x 16 m world of loam, the Jackal and the paper's hybrid. Budgets are iteration caps
 // and generous clocks, so that a run is the same on a loaded machine or under ASan.
-std::string config(const std::string& extra = "") {
+std::string scenarioConfig(const std::string& extra = "") {
   return test::smallJackalScenario("0.3", "{oracle: true}") + extra;
 }
 
@@ -36,15 +36,8 @@ std::string withoutMeasured(nlohmann::json j) {
   return j.dump();
 }
 
-std::string fileText(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Simulation, ReachesTheGoalOnOpenGround) {
-  Loaded l(config());
+  Loaded l(scenarioConfig());
   const Simulation sim(l.config, l.registry);
   const RunResult r = sim.run(*l.config.start, *l.config.goal, 3);
   ASSERT_EQ(r.outcome, Outcome::success) << r.reason;
@@ -60,7 +53,7 @@ TEST(Simulation, ReachesTheGoalOnOpenGround) {
 }
 
 TEST(Simulation, SameSeedSameSummaryAndTrajectory) {
-  Loaded l(config());
+  Loaded l(scenarioConfig());
   test::TempDir out;
   std::string summaries[2], csv[2];
   for (int i = 0; i < 2; ++i) {
@@ -68,7 +61,7 @@ TEST(Simulation, SameSeedSameSummaryAndTrajectory) {
     const RunResult r = sim.run(*l.config.start, *l.config.goal, 3);
     summaries[i] = withoutMeasured(runSummary(r, "test"));
     writeTrajectoryCsv(r, out / ("t" + std::to_string(i) + ".csv"));
-    csv[i] = fileText(out / ("t" + std::to_string(i) + ".csv"));
+    csv[i] = test::fileText(out / ("t" + std::to_string(i) + ".csv"));
   }
   EXPECT_EQ(summaries[0], summaries[1]);
   EXPECT_EQ(csv[0], csv[1]);
@@ -79,7 +72,7 @@ TEST(Simulation, SameSeedSameSummaryAndTrajectory) {
 // LiDAR period), the pose of every tick as the trajectory has it, bit for bit, and a sighting
 // of soil per scan; a second run into the same directory is refused before it starts.
 TEST(Simulation, RecordsItsSensorDataForReplay) {
-  Loaded l(config());
+  Loaded l(scenarioConfig());
   test::TempDir out;
   const Simulation sim(l.config, l.registry);
   RunOptions options;
@@ -115,8 +108,8 @@ TEST(Simulation, RecordsItsSensorDataForReplay) {
 // the pipeline repairs around it.
 TEST(Simulation, AnObstacleHiddenFromThePriorIsFoundAndAvoided) {
   Loaded l(
-      config("prior: {obstacle_fraction: 0.0}\nlidar: {max_range_m: 8}\n"
-             "mapping: {max_range_m: 8, clearing_range_m: 8}\n"));
+      scenarioConfig("prior: {obstacle_fraction: 0.0}\nlidar: {max_range_m: 8}\n"
+                     "mapping: {max_range_m: 8, clearing_range_m: 8}\n"));
   TerrainMap truth = buildMap(l.config.map, l.config.seed);
   FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
   FloatLayer& height = truth.addFloatLayer(layers::kObstacleHeight, 0.0f);
@@ -156,11 +149,11 @@ TEST(Simulation, AnObstacleHiddenFromThePriorIsFoundAndAvoided) {
 }
 
 TEST(Simulation, AnUnreachableGoalIsAPlannerFailureWithItsReason) {
-  Loaded l(config());
+  Loaded l(scenarioConfig());
   TerrainMap truth = buildMap(l.config.map, l.config.seed);
   FloatLayer& occ = truth.floatLayer(layers::kOccupancy);
   for (int iy = 0; iy < truth.geometry().ny(); ++iy) occ(200, iy) = 1.0f;  // a wall at x = 20 m
-  Loaded known(config("prior: {obstacle_fraction: 1.0}\n"));
+  Loaded known(scenarioConfig("prior: {obstacle_fraction: 1.0}\n"));
   const Simulation sim(known.config, known.registry, truth);
   const RunResult r = sim.run(*known.config.start, *known.config.goal, 3);
   EXPECT_EQ(r.outcome, Outcome::planner_failed);

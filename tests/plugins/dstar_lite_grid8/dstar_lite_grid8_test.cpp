@@ -135,7 +135,7 @@ TEST(DStarLiteGrid8, AgreesWithPlainDijkstraOnRandomGridsAfterChanges) {
 
 using test::kVehicle;
 
-AssembledPipeline assemble(const test::TempDir& dir, const std::string& extra = "") {
+AssembledPipeline assembleGrid8Pipeline(const test::TempDir& dir, const std::string& extra = "") {
   dir.write("vehicle.yaml", kVehicle);
   const auto file = dir.write(
       "config.yaml",
@@ -152,7 +152,7 @@ AssembledPipeline assemble(const test::TempDir& dir, const std::string& extra = 
 
 TEST(DStarLiteGrid8, PluginRepairsAroundANewObstacleLikeTheOracle) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir);
+  AssembledPipeline p = assembleGrid8Pipeline(dir);
   const GridGeometry& g = p.map->geometry();
   auto& occ = p.map->floatLayer(layers::kOccupancy);
   // Clear a corridor for the backbone, y = 10 m, from x = 2 m to 18 m.
@@ -220,13 +220,13 @@ TEST(DStarLiteGrid8, PluginRepairsAroundANewObstacleLikeTheOracle) {
 
 TEST(DStarLiteGrid8, TypedOutcomesAndBadParameters) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir);
+  AssembledPipeline p = assembleGrid8Pipeline(dir);
   EXPECT_EQ(p.local_repairer->repair({{5, 10, 0}, {}}).status.outcome, PlanOutcome::invalid_input);
   const Path backbone = samplePrimitive({{2.0, 10.0, 0.0}, "S", {{'S', 0.0, 16.0}}, 0.0}, 0.05);
   p.local_repairer->setBackbone(backbone, backbone.back().pose);
   EXPECT_EQ(p.local_repairer->repair({{-1, 10, 0}, {}}).status.outcome, PlanOutcome::start_off_map);
   try {
-    assemble(dir, ", inflation_m: -1");
+    assembleGrid8Pipeline(dir, ", inflation_m: -1");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("inflation_m"), std::string::npos) << e.what();

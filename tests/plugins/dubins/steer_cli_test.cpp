@@ -11,13 +11,13 @@ namespace {
 
 using nlohmann::json;
 
-std::string config(const std::string& name) {
+std::string steerConfig(const std::string& name) {
   return test::sourceDir() + "/configs/primitives/" + name;
 }
 
 TEST(SteerCommand, JsonHasTheWordSegmentsAndPosesEvery5cm) {
   for (const char* cfg : {"dubins.yaml", "reeds_shepp.yaml", "bicycle_rgator.yaml"}) {
-    const auto r = test::runCommand(std::string(TP_TPLAN) + " steer " + config(cfg) +
+    const auto r = test::runCommand(std::string(TP_TPLAN) + " steer " + steerConfig(cfg) +
                                     " --from 1,2,0.5 --to -3,4.5,2.5 --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json j = json::parse(r.out);
@@ -39,16 +39,16 @@ TEST(SteerCommand, JsonHasTheWordSegmentsAndPosesEvery5cm) {
 }
 
 TEST(SteerCommand, TextAndBadInput) {
-  const auto ok = test::runCommand(std::string(TP_TPLAN) + " steer " + config("dubins.yaml") +
+  const auto ok = test::runCommand(std::string(TP_TPLAN) + " steer " + steerConfig("dubins.yaml") +
                                    " --from 0,0,0 --to 3,4,1.57");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.out.find("dubins (R_min 0.5 m, forward only)"), std::string::npos) << ok.out;
-  const auto bad = test::runCommand(std::string(TP_TPLAN) + " steer " + config("dubins.yaml") +
+  const auto bad = test::runCommand(std::string(TP_TPLAN) + " steer " + steerConfig("dubins.yaml") +
                                     " --from 0,0 --to 3,4,1.57");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--from '0,0': expected X,Y,YAW"), std::string::npos) << bad.err;
   // Finite but absurd: a Dubins straight of 1e300 m would print as inf.
-  const auto far = test::runCommand(std::string(TP_TPLAN) + " steer " + config("dubins.yaml") +
+  const auto far = test::runCommand(std::string(TP_TPLAN) + " steer " + steerConfig("dubins.yaml") +
                                     " --from 0,0,0 --to 1e300,1e300,1");
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_NE(far.err.find("--to '1e300,1e300,1': X = 1e+300 m is out of range; allowed [-1e9, "
@@ -71,15 +71,16 @@ TEST(PrimitivesCommand, WritesNativeAndSmacFilesThatReadBack) {
   for (const char* format : {"native", "smac"}) {
     const auto out = dir / (std::string(format) + ".json");
     const auto r =
-        test::runCommand(std::string(TP_TPLAN) + " primitives " + config("reeds_shepp.yaml") +
+        test::runCommand(std::string(TP_TPLAN) + " primitives " + steerConfig("reeds_shepp.yaml") +
                          " --out " + out.string() + " --format " + format);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const LatticeFile file = readLatticeFile(out);
     EXPECT_EQ(file.primitives.size(), 32u * 5u);
     EXPECT_EQ(std::string(toString(file.format)), format);
   }
-  const auto bad = test::runCommand(std::string(TP_TPLAN) + " primitives " + config("dubins.yaml") +
-                                    " --out " + (dir / "nodir" / "x.json").string());
+  const auto bad =
+      test::runCommand(std::string(TP_TPLAN) + " primitives " + steerConfig("dubins.yaml") +
+                       " --out " + (dir / "nodir" / "x.json").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "nodir"));
 }

@@ -18,9 +18,9 @@ using ::testing::HasSubstr;
 constexpr double kRMin = 0.5;
 
 // A flat 30 m x 30 m world; `planner` is spliced into the global_planner section.
-std::string config(const std::string& planner, const std::string& primitives = "dubins",
-                   const std::string& map_extra = "", const std::string& terms = "{type: slope}",
-                   int seed = 5) {
+std::string omplConfig(const std::string& planner, const std::string& primitives = "dubins",
+                       const std::string& map_extra = "",
+                       const std::string& terms = "{type: slope}", int seed = 5) {
   return "seed: " + std::to_string(seed) +
          "\nvehicle: {include: vehicle.yaml}\n"
          "map: {type: synthetic, cells_x: 300, cells_y: 300, resolution_m: 0.1, amplitude_m: 0.0, "
@@ -29,13 +29,8 @@ std::string config(const std::string& planner, const std::string& primitives = "
          "}\nglobal_planner: {type: ompl_planner, " + planner + "}\n";
 }
 
-AssembledPipeline assemble(const test::TempDir& dir, const std::string& text,
-                           const MapEdit& edit = {}) {
-  return test::assembleTestPipeline(dir, text, edit);
-}
-
-PlanRequest request(Pose2 start, Pose2 goal, std::uint64_t iterations = UINT64_MAX,
-                    double seconds = 120.0) {
+PlanRequest omplRequest(Pose2 start, Pose2 goal, std::uint64_t iterations = UINT64_MAX,
+                        double seconds = 120.0) {
   PlanRequest r;
   r.start = start;
   r.goal = goal;
@@ -46,7 +41,8 @@ PlanRequest request(Pose2 start, Pose2 goal, std::uint64_t iterations = UINT64_M
 // Re-checks a returned path independently of the planner and of the OMPL bridge: consecutive
 // samples at most 0.1 m apart, joined by the arc of the sample's curvature (|kappa| <= 1/R_min);
 // every such piece admissible for `check`; returns the pieces' J summed with `price`.
-double recheck(const PlanResult& r, const EdgeEvaluator& check, const EdgeEvaluator& price) {
+double recheckOmplPath(const PlanResult& r, const EdgeEvaluator& check,
+                       const EdgeEvaluator& price) {
   double cost = 0.0;
   for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
     const PathSample& a = r.path[i];
@@ -104,12 +100,12 @@ class EveryPlanner : public ::testing::TestWithParam<PlannerCase> {};
 TEST_P(EveryPlanner, ReturnsARecheckedAdmissibleCurvatureFeasiblePath) {
   const PlannerCase& c = GetParam();
   test::TempDir dir;
-  AssembledPipeline p =
-      assemble(dir, config(std::string("planner: ") + c.planner + c.extra, c.primitives));
-  const auto r = p.global_planner->plan(request(kStart, kGoal, c.iterations));
+  AssembledPipeline p = test::assembleTestPipeline(
+      dir, omplConfig(std::string("planner: ") + c.planner + c.extra, c.primitives));
+  const auto r = p.global_planner->plan(omplRequest(kStart, kGoal, c.iterations));
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   expectEndpoints(r, kStart, kGoal);
-  EXPECT_NEAR(recheck(r, *p.evaluator, *p.evaluator), r.cost, 1e-6 * r.cost);
+  EXPECT_NEAR(recheckOmplPath(r, *p.evaluator, *p.evaluator), r.cost, 1e-6 * r.cost);
   EXPECT_GE(r.cost, p.primitives->distance(kStart, kGoal) - 1e-9);  // J >= shortest path
   EXPECT_EQ(r.stats.at("terrain_admissible"), 1.0);
   // OMPL's own iteration count may be 0: PRM* reported 0 once, on a heavily loaded machine (it
@@ -136,13 +132,14 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(OmplPlanner, PlansAroundObstaclesAndReportsTheTree) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config("planner: BITstar"), addObstacles);
-  auto req = request(kStart, kGoal, 4000);
+  AssembledPipeline p =
+      test::assembleTestPipeline(dir, omplConfig("planner: BITstar"), addObstacles);
+  auto req = omplRequest(kStart, kGoal, 4000);
   req.record_tree = true;
   const auto r = p.global_planner->plan(req);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   expectEndpoints(r, kStart, kGoal);
-  EXPECT_NEAR(recheck(r, *p.evaluator, *p.evaluator), r.cost, 1e-6 * r.cost);
+  EXPECT_NEAR(recheckOmplPath(r, *p.evaluator, *p.evaluator), r.cost, 1e-6 * r.cost);
   // The walls force a detour far longer than the free-space distance.
   EXPECT_GT(r.length_m, 1.3 * p.primitives->distance(kStart, kGoal));
   ASSERT_GT(r.tree.size(), 10u);
@@ -152,8 +149,8 @@ TEST(OmplPlanner, PlansAroundObstaclesAndReportsTheTree) {
 
 TEST(OmplPlanner, BitStarReportsTheNameOmplUses) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config("planner: BITstar"));
-  const auto r = p.global_planner->plan(request(kStart, kGoal, 500));
+  AssembledPipeline p = test::assembleTestPipeline(dir, omplConfig("planner: BITstar"));
+  const auto r = p.global_planner->plan(omplRequest(kStart, kGoal, 500));
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(r.stats.count("planner:kBITstar"), 1u);
   EXPECT_THAT(r.status.message, HasSubstr("kBITstar (configured as 'BITstar')"));
@@ -161,8 +158,9 @@ TEST(OmplPlanner, BitStarReportsTheNameOmplUses) {
 
 TEST(OmplPlanner, AnytimeCostNeverIncreasesAndEndsAtTheReturnedCost) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config("planner: BITstar"), addObstacles);
-  auto req = request(kStart, kGoal, 6000);
+  AssembledPipeline p =
+      test::assembleTestPipeline(dir, omplConfig("planner: BITstar"), addObstacles);
+  auto req = omplRequest(kStart, kGoal, 6000);
   std::vector<double> costs;
   req.on_improvement = [&](double, double c) { costs.push_back(c); };
   const auto r = p.global_planner->plan(req);
@@ -181,8 +179,8 @@ TEST(OmplPlanner, StopsAtTheFirstSolutionWhenAsked) {
   for (const char* planner :
        {"planner: RRTstar, allow_asymmetric: true, objective: path_length", "planner: BITstar"}) {
     SCOPED_TRACE(planner);
-    AssembledPipeline p = assemble(dir, config(planner), addObstacles);
-    auto req = request(kStart, kGoal, 20000);
+    AssembledPipeline p = test::assembleTestPipeline(dir, omplConfig(planner), addObstacles);
+    auto req = omplRequest(kStart, kGoal, 20000);
     req.stop_at_first_solution = true;
     const auto r = p.global_planner->plan(req);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
@@ -209,17 +207,17 @@ TEST(OmplPlanner, TheSameSeedAndIterationBudgetGiveBitIdenticalPaths) {
        {"planner: RRTstar, allow_asymmetric: true, objective: path_length", "planner: BITstar"}) {
     SCOPED_TRACE(planner);
     test::TempDir dir;
-    AssembledPipeline a = assemble(dir, config(planner), addObstacles);
-    AssembledPipeline b = assemble(dir, config(planner), addObstacles);
-    const auto ra = a.global_planner->plan(request(kStart, kGoal, 1500));
-    const auto rb = b.global_planner->plan(request(kStart, kGoal, 1500));
+    AssembledPipeline a = test::assembleTestPipeline(dir, omplConfig(planner), addObstacles);
+    AssembledPipeline b = test::assembleTestPipeline(dir, omplConfig(planner), addObstacles);
+    const auto ra = a.global_planner->plan(omplRequest(kStart, kGoal, 1500));
+    const auto rb = b.global_planner->plan(omplRequest(kStart, kGoal, 1500));
     expectSamePoses(ra, rb);
     // A second query on the same instance starts from the same seed too.
-    expectSamePoses(ra, a.global_planner->plan(request(kStart, kGoal, 1500)));
+    expectSamePoses(ra, a.global_planner->plan(omplRequest(kStart, kGoal, 1500)));
     // And the seed matters: another one samples another tree.
-    AssembledPipeline c =
-        assemble(dir, config(planner, "dubins", "", "{type: slope}", 6), addObstacles);
-    const auto rc = c.global_planner->plan(request(kStart, kGoal, 1500));
+    AssembledPipeline c = test::assembleTestPipeline(
+        dir, omplConfig(planner, "dubins", "", "{type: slope}", 6), addObstacles);
+    const auto rc = c.global_planner->plan(omplRequest(kStart, kGoal, 1500));
     ASSERT_TRUE(rc.status.ok());
     EXPECT_NE(rc.cost, ra.cost);
   }
@@ -230,7 +228,7 @@ TEST(OmplPlanner, TheSameSeedAndIterationBudgetGiveBitIdenticalPaths) {
 std::string configureError(const std::string& text) {
   test::TempDir dir;
   try {
-    assemble(dir, text);
+    test::assembleTestPipeline(dir, text);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -238,22 +236,22 @@ std::string configureError(const std::string& text) {
 }
 
 TEST(OmplPlanner, RrtxStaticOnDubinsIsRefusedUnlessAllowed) {
-  const std::string e = configureError(config("planner: RRTXstatic"));
+  const std::string e = configureError(omplConfig("planner: RRTXstatic"));
   EXPECT_THAT(e, HasSubstr("RRTXstatic assumes that a motion valid one way is valid the other"));
   EXPECT_THAT(e, HasSubstr("allow_asymmetric"));
-  EXPECT_EQ(configureError(config("planner: RRTXstatic, allow_asymmetric: true")), "");
-  EXPECT_EQ(configureError(config("planner: RRTXstatic", "reeds_shepp")), "");  // symmetric
-  EXPECT_THAT(configureError(config("planner: PRMstar")), HasSubstr("PRMstar assumes"));
+  EXPECT_EQ(configureError(omplConfig("planner: RRTXstatic, allow_asymmetric: true")), "");
+  EXPECT_EQ(configureError(omplConfig("planner: RRTXstatic", "reeds_shepp")), "");  // symmetric
+  EXPECT_THAT(configureError(omplConfig("planner: PRMstar")), HasSubstr("PRMstar assumes"));
 }
 
 TEST(OmplPlanner, UnknownPlannerNamesListTheKnownOnes) {
   // Through the config: the schema lists the choices.
-  EXPECT_THAT(configureError(config("planner: RRTstr")),
+  EXPECT_THAT(configureError(omplConfig("planner: RRTstr")),
               HasSubstr("one of: RRT, RRTstar, InformedRRTstar, SORRTstar, RRTXstatic, BITstar, "
                         "ABITstar, PRMstar, LazyPRMstar; did you mean 'RRTstar'?"));
   // Straight to configure(), past the schema: the plugin lists them itself.
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config("planner: BITstar"));
+  AssembledPipeline p = test::assembleTestPipeline(dir, omplConfig("planner: BITstar"));
   PluginRegistry registry;
   registry.addDirectory(test::pluginDir());
   auto planner = registry.create<GlobalPlanner>("ompl_planner");
@@ -273,41 +271,42 @@ TEST(OmplPlanner, UnknownPlannerNamesListTheKnownOnes) {
 
 TEST(OmplPlanner, UnknownOrBadPlannerParamsNameTheKeyAndListTheParameters) {
   const std::string unknown =
-      configureError(config("planner: BITstar, planner_params: {samples_per_btch: 50}"));
+      configureError(omplConfig("planner: BITstar, planner_params: {samples_per_btch: 50}"));
   // (BIT* renames itself to kBITstar only in setup(), after its parameters are set.)
   EXPECT_THAT(unknown, HasSubstr("planner_params.samples_per_btch: BITstar has no parameter "
                                  "'samples_per_btch'; did you mean 'samples_per_batch'?"));
   EXPECT_THAT(unknown, HasSubstr("samples_per_batch (unsigned int, 1:1:1000000)"));
   EXPECT_THAT(unknown, HasSubstr("rewire_factor (number"));
   const std::string bad = configureError(
-      config("planner: RRTstar, allow_asymmetric: true, planner_params: {range: 5m}"));
+      omplConfig("planner: RRTstar, allow_asymmetric: true, planner_params: {range: 5m}"));
   EXPECT_THAT(bad, HasSubstr("planner_params.range: '5m' is not a valid number for RRTstar's "
                              "parameter 'range'"));
   EXPECT_THAT(bad, HasSubstr("delay_collision_checking (bool, 0,1)"));
-  EXPECT_THAT(configureError(config(
+  EXPECT_THAT(configureError(omplConfig(
                   "planner: RRTstar, allow_asymmetric: true, planner_params: {tree_pruning: 2}")),
               HasSubstr("'2' is not a valid bool"));
-  EXPECT_THAT(configureError(config("planner: RRTstar, planner_params: {range: {a: 1}}")),
+  EXPECT_THAT(configureError(omplConfig("planner: RRTstar, planner_params: {range: {a: 1}}")),
               HasSubstr("planner_params.range: expected a scalar value"));
-  EXPECT_EQ(configureError(config("planner: RRTstar, allow_asymmetric: true, "
-                                  "planner_params: {range: 2.5, tree_pruning: true}")),
+  EXPECT_EQ(configureError(omplConfig("planner: RRTstar, allow_asymmetric: true, "
+                                      "planner_params: {range: 2.5, tree_pruning: true}")),
             "");
 }
 
 TEST(OmplPlanner, PlannerParamsReachThePlanner) {
   test::TempDir dir;
   // A range of 0.3 m makes every extension short: many more states for the same distance.
-  AssembledPipeline small =
-      assemble(dir, config("planner: RRT, planner_params: {range: 0.3, goal_bias: 0.2}"));
-  AssembledPipeline large = assemble(dir, config("planner: RRT, planner_params: {range: 8}"));
-  const auto rs = small.global_planner->plan(request(kStart, kGoal, 20000));
-  const auto rl = large.global_planner->plan(request(kStart, kGoal, 20000));
+  AssembledPipeline small = test::assembleTestPipeline(
+      dir, omplConfig("planner: RRT, planner_params: {range: 0.3, goal_bias: 0.2}"));
+  AssembledPipeline large =
+      test::assembleTestPipeline(dir, omplConfig("planner: RRT, planner_params: {range: 8}"));
+  const auto rs = small.global_planner->plan(omplRequest(kStart, kGoal, 20000));
+  const auto rl = large.global_planner->plan(omplRequest(kStart, kGoal, 20000));
   ASSERT_TRUE(rs.status.ok() && rl.status.ok());
   EXPECT_GT(rs.stats.at("path_states"), 3 * rl.stats.at("path_states"));
 }
 
 TEST(OmplPlanner, TerrainObjectiveWithObstacleOnlyValidityIsRefused) {
-  EXPECT_THAT(configureError(config("planner: BITstar, validity: obstacles_only")),
+  EXPECT_THAT(configureError(omplConfig("planner: BITstar, validity: obstacles_only")),
               HasSubstr("objective: path_length"));
 }
 
@@ -315,22 +314,24 @@ TEST(OmplPlanner, TerrainObjectiveWithObstacleOnlyValidityIsRefused) {
 
 TEST(OmplPlanner, TypedOutcomesForBadEndpointsAndUnreachableGoals) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config("planner: BITstar"), [](TerrainMap& m) {
-    auto& occ = m.floatLayer(layers::kOccupancy);
-    for (int i = 180; i <= 260; ++i) occ(i, 180) = occ(i, 260) = occ(180, i) = occ(260, i) = 1.0f;
-    occ(50, 50) = 1.0f;
-  });
+  AssembledPipeline p =
+      test::assembleTestPipeline(dir, omplConfig("planner: BITstar"), [](TerrainMap& m) {
+        auto& occ = m.floatLayer(layers::kOccupancy);
+        for (int i = 180; i <= 260; ++i)
+          occ(i, 180) = occ(i, 260) = occ(180, i) = occ(260, i) = 1.0f;
+        occ(50, 50) = 1.0f;
+      });
   auto outcome = [&](Pose2 s, Pose2 g) {
-    return p.global_planner->plan(request(s, g, 1500)).status.outcome;
+    return p.global_planner->plan(omplRequest(s, g, 1500)).status.outcome;
   };
   EXPECT_EQ(outcome({-1, 3, 0}, {25, 24, 0}), PlanOutcome::start_off_map);
   EXPECT_EQ(outcome({3, 3, 0}, {25, 40, 0}), PlanOutcome::goal_off_map);
   EXPECT_EQ(outcome({5.05, 5.05, 0}, {25, 24, 0}), PlanOutcome::start_lethal);
   EXPECT_EQ(outcome({3, 3, 0}, {5.05, 5.05, 0}), PlanOutcome::goal_lethal);
-  const auto r = p.global_planner->plan(request({3, 3, 0}, {22, 22, 0}, 1500));
+  const auto r = p.global_planner->plan(omplRequest({3, 3, 0}, {22, 22, 0}, 1500));
   EXPECT_EQ(r.status.outcome, PlanOutcome::no_path) << r.status.message;
   EXPECT_THAT(r.status.message, HasSubstr("no path found within the budget of 1500 iterations"));
-  const auto t = p.global_planner->plan(request({3, 3, 0}, {22, 22, 0}, UINT64_MAX, 0.2));
+  const auto t = p.global_planner->plan(omplRequest({3, 3, 0}, {22, 22, 0}, UINT64_MAX, 0.2));
   EXPECT_EQ(t.status.outcome, PlanOutcome::timed_out) << t.status.message;
 }
 
@@ -342,14 +343,15 @@ TEST(OmplPlanner, RrtxStaticOnDubinsNeverReportsAnInvalidPathAsSuccess) {
   for (int seed = 1; seed <= 4; ++seed) {
     SCOPED_TRACE(seed);
     test::TempDir dir;
-    AssembledPipeline p = assemble(dir,
-                                   config("planner: RRTXstatic, allow_asymmetric: true, "
-                                          "objective: path_length, validity: obstacles_only",
-                                          "dubins", "", "{type: slope}", seed),
+    AssembledPipeline p =
+        test::assembleTestPipeline(dir,
+                                   omplConfig("planner: RRTXstatic, allow_asymmetric: true, "
+                                              "objective: path_length, validity: obstacles_only",
+                                              "dubins", "", "{type: slope}", seed),
                                    addObstacles);
-    const auto r = p.global_planner->plan(request(kStart, kGoal, 3000));
+    const auto r = p.global_planner->plan(omplRequest(kStart, kGoal, 3000));
     if (r.status.ok()) {
-      recheck(r, *p.evaluator, *p.evaluator);  // a success must be valid
+      recheckOmplPath(r, *p.evaluator, *p.evaluator);  // a success must be valid
     } else {
       EXPECT_EQ(r.status.outcome, PlanOutcome::no_path);
       EXPECT_TRUE(r.path.empty());
@@ -369,15 +371,16 @@ TEST(OmplPlanner, RrtxStaticOnDubinsNeverReportsAnInvalidPathAsSuccess) {
 // driven), for contrast: valid paths.
 TEST(OmplPlanner, RrtStarOnDubinsReturnsValidPathsWhereRrtxStaticDoesNot) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir,
-                                 config("planner: RRTstar, allow_asymmetric: true, objective: "
-                                        "path_length, validity: obstacles_only",
-                                        "dubins", "", "{type: slope}", 1),
+  AssembledPipeline p =
+      test::assembleTestPipeline(dir,
+                                 omplConfig("planner: RRTstar, allow_asymmetric: true, objective: "
+                                            "path_length, validity: obstacles_only",
+                                            "dubins", "", "{type: slope}", 1),
                                  addObstacles);
-  const auto r = p.global_planner->plan(request(kStart, kGoal, 3000));
+  const auto r = p.global_planner->plan(omplRequest(kStart, kGoal, 3000));
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   expectEndpoints(r, kStart, kGoal);
-  EXPECT_NEAR(recheck(r, *p.evaluator, *p.evaluator), r.cost, 1e-6 * r.cost);
+  EXPECT_NEAR(recheckOmplPath(r, *p.evaluator, *p.evaluator), r.cost, 1e-6 * r.cost);
 }
 
 // --- The geometric baseline against the terrain objective -----------------------------------
@@ -400,13 +403,13 @@ TEST(OmplPlanner, GeometricBaselineCrossesTheSoftPatchThatTheTerrainObjectiveAvo
   const std::string soil = "{type: soil_bekker, table: " + test::sourceDir() +
                            "/configs/soils/paper.yaml}, {type: slope}";
   test::TempDir dir;
-  AssembledPipeline terrain =
-      assemble(dir, config("planner: BITstar", "dubins", "", soil), softPatch);
-  AssembledPipeline geometric =
-      assemble(dir,
-               config("planner: BITstar, objective: path_length, validity: obstacles_only",
-                      "dubins", "", soil),
-               softPatch);
+  AssembledPipeline terrain = test::assembleTestPipeline(
+      dir, omplConfig("planner: BITstar", "dubins", "", soil), softPatch);
+  AssembledPipeline geometric = test::assembleTestPipeline(
+      dir,
+      omplConfig("planner: BITstar, objective: path_length, validity: obstacles_only", "dubins", "",
+                 soil),
+      softPatch);
   // The crafted map is what the test says it is: soft (priced) but not lethal in the patch,
   // nearly free outside it.
   const auto metre = [&](double x, double y) {
@@ -417,8 +420,8 @@ TEST(OmplPlanner, GeometricBaselineCrossesTheSoftPatchThatTheTerrainObjectiveAvo
   ASSERT_LT(metre(5, 5).cost, 1.1);
 
   const Pose2 s{3, 15, 0}, g{27, 15, 0};
-  const auto rt = terrain.global_planner->plan(request(s, g, 3000));
-  const auto rg = geometric.global_planner->plan(request(s, g, 3000));
+  const auto rt = terrain.global_planner->plan(omplRequest(s, g, 3000));
+  const auto rg = geometric.global_planner->plan(omplRequest(s, g, 3000));
   ASSERT_TRUE(rt.status.ok()) << rt.status.message;
   ASSERT_TRUE(rg.status.ok()) << rg.status.message;
   const auto crossing = [](const PlanResult& r) {
@@ -433,8 +436,9 @@ TEST(OmplPlanner, GeometricBaselineCrossesTheSoftPatchThatTheTerrainObjectiveAvo
   // Both costs are the terrain J of the path, so they compare: the baseline's is higher.
   EXPECT_GT(rg.cost, rt.cost);
   // Independent re-checks (the patch is not lethal, so both paths pass the terrain evaluator).
-  EXPECT_NEAR(recheck(rt, *terrain.evaluator, *terrain.evaluator), rt.cost, 1e-6 * rt.cost);
-  EXPECT_NEAR(recheck(rg, *geometric.evaluator, *geometric.evaluator), rg.cost, 1e-6 * rg.cost);
+  EXPECT_NEAR(recheckOmplPath(rt, *terrain.evaluator, *terrain.evaluator), rt.cost, 1e-6 * rt.cost);
+  EXPECT_NEAR(recheckOmplPath(rg, *geometric.evaluator, *geometric.evaluator), rg.cost,
+              1e-6 * rg.cost);
 }
 
 // --- The shipped baseline configs ----------------------------------------------------------
@@ -458,7 +462,7 @@ TEST(OmplPlannerConfigs, BaselinesLoadWithTheirLabelsAndPlan) {
     EXPECT_EQ(config.global_planner->params.string("objective"), "path_length");
     EXPECT_EQ(config.primitives->type, "dubins");
     AssembledPipeline p = assemblePipeline(config, registry);
-    const auto r = p.global_planner->plan(request(*config.start, *config.goal, 3000));
+    const auto r = p.global_planner->plan(omplRequest(*config.start, *config.goal, 3000));
     // On the default world the baseline may or may not connect in 3000 iterations, but it must
     // end in a typed outcome, and a success must be a valid path — collision-free, which is all
     // the baseline checks (its terrain J may be +inf).
@@ -466,7 +470,7 @@ TEST(OmplPlannerConfigs, BaselinesLoadWithTheirLabelsAndPlan) {
       expectEndpoints(r, *config.start, *config.goal);
       EXPECT_GE(r.length_m, 83.0);
       plugins::ObstacleEvaluator obstacles(*p.map, config.vehicle);
-      recheck(r, obstacles.evaluator(), obstacles.evaluator());
+      recheckOmplPath(r, obstacles.evaluator(), obstacles.evaluator());
     } else {
       EXPECT_TRUE(r.status.outcome == PlanOutcome::no_path) << r.status.message;
     }

@@ -4,6 +4,7 @@
 
 #include "backbone_goals.hpp"
 #include "lattice_dstar_lite.hpp"
+#include "test_pipeline.hpp"
 #include "test_support.hpp"
 #include "tp/motion/primitive_sampler.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
@@ -12,27 +13,17 @@
 namespace tp {
 namespace {
 
-using test::kVehicle;
-
 constexpr double kHorizon = 7.0;
 
 // A 30 m x 30 m synthetic world with gentle Perlin relief (so J varies from edge to edge), the
 // slope cost term, Dubins primitives on the default 0.5 m x 16 heading lattice, VD-D* Lite.
-std::string config(const std::string& repairer_extra = "") {
+std::string repairConfig(const std::string& repairer_extra = "") {
   return "seed: 3\nvehicle: {include: vehicle.yaml}\n"
          "map: {type: synthetic, cells_x: 300, cells_y: 300, resolution_m: 0.1, amplitude_m: 0.4, "
          "wavelength_m: 12.0, obstacle_density: 0.0}\n"
          "cost_terms: [{type: slope}]\nprimitives: {type: dubins}\n"
          "local_repairer: {type: vd_dstar_lite, horizon_m: " +
          std::to_string(kHorizon) + repairer_extra + "}\n";
-}
-
-AssembledPipeline assemble(const test::TempDir& dir, const std::string& text) {
-  dir.write("vehicle.yaml", kVehicle);
-  const auto file = dir.write("config.yaml", text);
-  PluginRegistry registry;
-  registry.addDirectory(test::pluginDir());
-  return assemblePipeline(loadPipelineConfig(file, registry), registry);
 }
 
 // The backbone: a straight line along +x at y = 15 m, sampled every 5 cm, so that every 0.5 m
@@ -82,7 +73,7 @@ search::LatticeOracleResult oracle(const AssembledPipeline& p, const LatticeStat
 
 // Re-checks a detour independently: consecutive samples joined by the arc of the sample's
 // curvature (|kappa| <= 1/R_min), every piece admissible for the evaluator; returns their J.
-double recheck(const AssembledPipeline& p, const Path& path) {
+double recheckRepairedPath(const AssembledPipeline& p, const Path& path) {
   double cost = 0.0;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const PathSample& a = path[i];
@@ -118,7 +109,7 @@ const std::string kIncremental = ", restart_fraction: 1";
 
 TEST(VdDStarLite, DetourAroundANewObstacleIsOptimalAdmissibleAndRejoinsTheBackbone) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config(kIncremental));
+  AssembledPipeline p = test::assembleTestPipeline(dir, repairConfig(kIncremental));
   const Path backbone = straightBackbone(3.0, 27.0);
   ASSERT_TRUE(std::isfinite(backboneToGo(p, 3.0, 27.0))) << "the backbone must start drivable";
   p.local_repairer->setBackbone(backbone, backbone.back().pose);
@@ -140,7 +131,7 @@ TEST(VdDStarLite, DetourAroundANewObstacleIsOptimalAdmissibleAndRejoinsTheBackbo
   ASSERT_TRUE(o.found());
   EXPECT_NEAR(r.stats.at("total_cost"), o.cost, 1e-9 * o.cost);
   // The detour itself: admissible everywhere, curvature-feasible, J as reported.
-  const double j = recheck(p, r.detour);
+  const double j = recheckRepairedPath(p, r.detour);
   EXPECT_NEAR(j, r.cost, 1e-9 * r.cost);
   // Splice points: it starts on the vehicle and ends on the backbone beyond the post, with the
   // backbone's heading.
@@ -154,7 +145,7 @@ TEST(VdDStarLite, DetourAroundANewObstacleIsOptimalAdmissibleAndRejoinsTheBackbo
 
 TEST(VdDStarLite, SuccessiveRepairsReuseTheSearchAndStayOptimal) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config(kIncremental));
+  AssembledPipeline p = test::assembleTestPipeline(dir, repairConfig(kIncremental));
   const Path backbone = straightBackbone(3.0, 27.0);
   p.local_repairer->setBackbone(backbone, backbone.back().pose);
   const Pose2 centre{6.0, 15.0, 0.0};
@@ -174,7 +165,7 @@ TEST(VdDStarLite, SuccessiveRepairsReuseTheSearchAndStayOptimal) {
   const auto o = oracle(p, l.nearestState(vehicle), centre, vehicle.x, 27.0);
   ASSERT_TRUE(o.found());
   EXPECT_NEAR(r.stats.at("total_cost"), o.cost, 1e-9 * o.cost);
-  EXPECT_NEAR(recheck(p, r.detour), r.cost, 1e-9 * r.cost);
+  EXPECT_NEAR(recheckRepairedPath(p, r.detour), r.cost, 1e-9 * r.cost);
   expectSamePose(r.detour.back().pose, backbone[r.rejoin_index].pose, "rejoin");
   // The obstacle goes away again: the repair finds the backbone itself (an empty detour costs
   // nothing more than the backbone from the nearest state ahead).
@@ -190,7 +181,8 @@ TEST(VdDStarLite, SuccessiveRepairsReuseTheSearchAndStayOptimal) {
 TEST(VdDStarLite, AChangeUnderMostOfTheSearchRestartsItAndStaysOptimal) {
   for (const char* fraction : {"0.0", "1.0"}) {
     test::TempDir dir;
-    AssembledPipeline p = assemble(dir, config(std::string(", restart_fraction: ") + fraction));
+    AssembledPipeline p = test::assembleTestPipeline(
+        dir, repairConfig(std::string(", restart_fraction: ") + fraction));
     const Path backbone = straightBackbone(3.0, 27.0);
     p.local_repairer->setBackbone(backbone, backbone.back().pose);
     const Pose2 vehicle{6.0, 15.0, 0.0};
@@ -210,7 +202,7 @@ TEST(VdDStarLite, AChangeUnderMostOfTheSearchRestartsItAndStaysOptimal) {
 // rejoins (before it, at the least J), and leaves the blockage to a later repair.
 TEST(VdDStarLite, ABlockageBeyondTheWindowLeavesTheNodesBeforeItAsGoals) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config());
+  AssembledPipeline p = test::assembleTestPipeline(dir, repairConfig());
   const Path backbone = straightBackbone(3.0, 27.0);
   p.local_repairer->setBackbone(backbone, backbone.back().pose);
   p.local_repairer->onMapUpdate(addObstacle(p, 9.85, 14.85, 10.15, 15.15));   // 4 m ahead
@@ -221,7 +213,7 @@ TEST(VdDStarLite, ABlockageBeyondTheWindowLeavesTheNodesBeforeItAsGoals) {
   const double x = backbone[r.rejoin_index].pose.x;
   EXPECT_GT(x, 10.15);  // behind the post inside the window
   EXPECT_LT(x, 21.85);  // before the one beyond it
-  EXPECT_NEAR(recheck(p, r.detour), r.cost, 1e-9 * r.cost);
+  EXPECT_NEAR(recheckRepairedPath(p, r.detour), r.cost, 1e-9 * r.cost);
   // The same detour as when the far post is not there: the ranking of the rejoins is by J.
   addObstacle(p, 21.85, 14.85, 22.15, 15.15, 0.0f);
   const StateLattice& l = p.primitives->lattice();
@@ -234,7 +226,7 @@ TEST(VdDStarLite, ABlockageBeyondTheWindowLeavesTheNodesBeforeItAsGoals) {
 
 TEST(VdDStarLite, TypedOutcomes) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config());
+  AssembledPipeline p = test::assembleTestPipeline(dir, repairConfig());
   EXPECT_EQ(p.local_repairer->repair(at({6, 15, 0})).status.outcome, PlanOutcome::invalid_input);
   const Path backbone = straightBackbone(3.0, 27.0);
   p.local_repairer->setBackbone(backbone, backbone.back().pose);
@@ -251,7 +243,7 @@ TEST(VdDStarLite, TypedOutcomes) {
 TEST(VdDStarLite, BadParametersAreOneClearInputError) {
   test::TempDir dir;
   try {
-    assemble(dir, config(", sample_step_m: 0.5"));
+    test::assembleTestPipeline(dir, repairConfig(", sample_step_m: 0.5"));
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("sample_step_m"), std::string::npos) << e.what();
@@ -262,7 +254,7 @@ TEST(VdDStarLite, BadParametersAreOneClearInputError) {
 // admissibility, the sweep of that edge's primitive contains the cell.
 TEST(VdDStarLite, SweepIndexCoversEveryCellThatChangesAnEdge) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config());
+  AssembledPipeline p = test::assembleTestPipeline(dir, repairConfig());
   const StateLattice& l = p.primitives->lattice();
   const GridGeometry& g = p.map->geometry();
   const FootprintTable fp(0.5, 0.43, g.resolution());
@@ -295,7 +287,7 @@ TEST(VdDStarLite, SweepIndexCoversEveryCellThatChangesAnEdge) {
 // fraction of what a search from scratch on the changed map does.
 TEST(VdDStarLite, IncrementalRepairExpandsAFractionOfAFreshSearch) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config());
+  AssembledPipeline p = test::assembleTestPipeline(dir, repairConfig());
   const StateLattice& l = p.primitives->lattice();
   const EdgeEvaluator& ev = *p.evaluator;
   auto cost = [&](const LatticeState& s, const LatticePrimitive& prim) {

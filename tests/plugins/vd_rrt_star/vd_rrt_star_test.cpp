@@ -11,7 +11,8 @@ namespace {
 
 // A flat, cost-free 30 m x 30 m world (no soil term, slope 0, no obstacles) unless `extra`
 // changes the map.
-std::string config(const std::string& planner_extra = "", const std::string& map_extra = "") {
+std::string rrtStarConfig(const std::string& planner_extra = "",
+                          const std::string& map_extra = "") {
   return "seed: 5\nvehicle: {include: vehicle.yaml}\n"
          "map: {type: synthetic, cells_x: 300, cells_y: 300, resolution_m: 0.1, amplitude_m: 0.0, "
          "obstacle_density: 0.0" +
@@ -22,13 +23,8 @@ std::string config(const std::string& planner_extra = "", const std::string& map
          planner_extra + "}\n";
 }
 
-AssembledPipeline assemble(const test::TempDir& dir, const std::string& text,
-                           const MapEdit& edit = {}) {
-  return test::assembleTestPipeline(dir, text, edit);
-}
-
-PlanRequest request(Pose2 start, Pose2 goal, double seconds,
-                    std::uint64_t iterations = UINT64_MAX) {
+PlanRequest rrtStarRequest(Pose2 start, Pose2 goal, double seconds,
+                           std::uint64_t iterations = UINT64_MAX) {
   PlanRequest r;
   r.start = start;
   r.goal = goal;
@@ -39,7 +35,7 @@ PlanRequest request(Pose2 start, Pose2 goal, double seconds,
 // Re-checks a returned path independently of the planner: consecutive samples must be joined by
 // the arc of the sample's curvature (|kappa| <= 1/R_min), and every such piece must be
 // admissible for the edge evaluator; the pieces' J adds up to the reported cost.
-double recheck(const AssembledPipeline& p, const PlanResult& r) {
+double recheckRrtStarPath(const AssembledPipeline& p, const PlanResult& r) {
   double cost = 0.0;
   for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
     const PathSample& a = r.path[i];
@@ -57,13 +53,13 @@ double recheck(const AssembledPipeline& p, const PlanResult& r) {
 
 TEST(VdRrtStar, FindsAnAdmissibleCurvatureFeasiblePath) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config(", max_iterations: 3000"));
-  const auto r = p.global_planner->plan(request({3, 3, 0}, {25, 24, 1.5}, 60.0));
+  AssembledPipeline p = test::assembleTestPipeline(dir, rrtStarConfig(", max_iterations: 3000"));
+  const auto r = p.global_planner->plan(rrtStarRequest({3, 3, 0}, {25, 24, 1.5}, 60.0));
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_NEAR(r.path.front().pose.x, 3.0, 1e-9);
   EXPECT_NEAR(r.path.back().pose.x, 25.0, 1e-6);
   EXPECT_NEAR(r.path.back().pose.y, 24.0, 1e-6);
-  EXPECT_NEAR(recheck(p, r), r.cost, 1e-6 * r.cost);
+  EXPECT_NEAR(recheckRrtStarPath(p, r), r.cost, 1e-6 * r.cost);
 }
 
 // Off the lattice (continuous states), RRT*'s asymptotic optimality shows: on flat cost-free
@@ -71,8 +67,9 @@ TEST(VdRrtStar, FindsAnAdmissibleCurvatureFeasiblePath) {
 // lattice path, which can be a few percent longer (test below).
 TEST(VdRrtStar, AnytimeCostNeverIncreasesAndApproachesTheDubinsDistance) {
   test::TempDir dir;
-  AssembledPipeline p = assemble(dir, config(", snap_to_lattice: false, max_iterations: 10000"));
-  auto req = request({3, 3, 0}, {25, 24, 1.5}, 60.0);
+  AssembledPipeline p = test::assembleTestPipeline(
+      dir, rrtStarConfig(", snap_to_lattice: false, max_iterations: 10000"));
+  auto req = rrtStarRequest({3, 3, 0}, {25, 24, 1.5}, 60.0);
   std::vector<double> costs;
   req.on_improvement = [&](double, double c) { costs.push_back(c); };
   const auto r = p.global_planner->plan(req);
@@ -87,10 +84,10 @@ TEST(VdRrtStar, AnytimeCostNeverIncreasesAndApproachesTheDubinsDistance) {
 
 TEST(VdRrtStar, TheSameSeedGivesTheSamePath) {
   test::TempDir dir;
-  AssembledPipeline a = assemble(dir, config(", max_iterations: 3000"));
-  AssembledPipeline b = assemble(dir, config(", max_iterations: 3000"));
-  const auto ra = a.global_planner->plan(request({3, 3, 0}, {25, 24, 1.5}, 30.0));
-  const auto rb = b.global_planner->plan(request({3, 3, 0}, {25, 24, 1.5}, 30.0));
+  AssembledPipeline a = test::assembleTestPipeline(dir, rrtStarConfig(", max_iterations: 3000"));
+  AssembledPipeline b = test::assembleTestPipeline(dir, rrtStarConfig(", max_iterations: 3000"));
+  const auto ra = a.global_planner->plan(rrtStarRequest({3, 3, 0}, {25, 24, 1.5}, 30.0));
+  const auto rb = b.global_planner->plan(rrtStarRequest({3, 3, 0}, {25, 24, 1.5}, 30.0));
   ASSERT_TRUE(ra.status.ok());
   ASSERT_EQ(ra.path.size(), rb.path.size());
   EXPECT_EQ(ra.cost, rb.cost);
@@ -100,18 +97,20 @@ TEST(VdRrtStar, TheSameSeedGivesTheSamePath) {
 TEST(VdRrtStar, TypedOutcomesForBadEndpointsAndUnreachableGoals) {
   test::TempDir dir;
   // A closed box of obstacles around the goal.
-  AssembledPipeline p = assemble(dir, config(", max_iterations: 2000"), [](TerrainMap& m) {
-    auto& occ = m.floatLayer(layers::kOccupancy);
-    for (int i = 180; i <= 260; ++i) occ(i, 180) = occ(i, 260) = occ(180, i) = occ(260, i) = 1.0f;
-    occ(50, 50) = 1.0f;
-  });
-  EXPECT_EQ(p.global_planner->plan(request({-1, 3, 0}, {25, 24, 0}, 1)).status.outcome,
+  AssembledPipeline p =
+      test::assembleTestPipeline(dir, rrtStarConfig(", max_iterations: 2000"), [](TerrainMap& m) {
+        auto& occ = m.floatLayer(layers::kOccupancy);
+        for (int i = 180; i <= 260; ++i)
+          occ(i, 180) = occ(i, 260) = occ(180, i) = occ(260, i) = 1.0f;
+        occ(50, 50) = 1.0f;
+      });
+  EXPECT_EQ(p.global_planner->plan(rrtStarRequest({-1, 3, 0}, {25, 24, 0}, 1)).status.outcome,
             PlanOutcome::start_off_map);
-  EXPECT_EQ(p.global_planner->plan(request({3, 3, 0}, {25, 40, 0}, 1)).status.outcome,
+  EXPECT_EQ(p.global_planner->plan(rrtStarRequest({3, 3, 0}, {25, 40, 0}, 1)).status.outcome,
             PlanOutcome::goal_off_map);
-  EXPECT_EQ(p.global_planner->plan(request({5.05, 5.05, 0}, {25, 24, 0}, 1)).status.outcome,
+  EXPECT_EQ(p.global_planner->plan(rrtStarRequest({5.05, 5.05, 0}, {25, 24, 0}, 1)).status.outcome,
             PlanOutcome::start_lethal);
-  const auto r = p.global_planner->plan(request({3, 3, 0}, {22, 22, 0}, 30.0));
+  const auto r = p.global_planner->plan(rrtStarRequest({3, 3, 0}, {22, 22, 0}, 30.0));
   EXPECT_EQ(r.status.outcome, PlanOutcome::no_path) << r.status.message;
 }
 

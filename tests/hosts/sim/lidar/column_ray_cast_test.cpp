@@ -6,12 +6,14 @@
 #include <random>
 
 #include "reference_ray_cast.hpp"
+#include "test_support.hpp"
 
 namespace tp::sim {
 namespace {
 
-double unit(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
-double between(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * unit(rng); }
+double between(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * test::unitDraw(rng);
+}
 
 // Rolling ground, a few raised blocks (obstacles with vertical sides) and unknown holes.
 FloatLayer randomWorld(int nx, int ny, std::mt19937_64& rng) {
@@ -19,7 +21,7 @@ FloatLayer randomWorld(int nx, int ny, std::mt19937_64& rng) {
   const double fx = between(rng, 0.05, 0.5), fy = between(rng, 0.05, 0.5);
   for (int iy = 0; iy < ny; ++iy)
     for (int ix = 0; ix < nx; ++ix)
-      f(ix, iy) = float(std::sin(fx * ix) * std::cos(fy * iy) + 0.3 * unit(rng));
+      f(ix, iy) = float(std::sin(fx * ix) * std::cos(fy * iy) + 0.3 * test::unitDraw(rng));
   auto paint = [&](float value) {
     const int w = 1 + int(rng() % 4), h = 1 + int(rng() % 4);
     const int x0 = int(rng() % unsigned(nx)), y0 = int(rng() % unsigned(ny));

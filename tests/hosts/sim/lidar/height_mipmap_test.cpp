@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "test_support.hpp"
 #include "tp/diagnostics.hpp"
 
 namespace tp::sim {
@@ -14,11 +15,10 @@ namespace {
 
 constexpr float kNegInf = -std::numeric_limits<float>::infinity();
 
-double unit(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
-
 FloatLayer randomField(int nx, int ny, std::mt19937_64& rng) {
   FloatLayer f(nx, ny, 0.0f);
-  for (float& h : f.data()) h = unit(rng) < 0.1 ? kUnknown : float(10.0 * unit(rng) - 5.0);
+  for (float& h : f.data())
+    h = test::unitDraw(rng) < 0.1 ? kUnknown : float(10.0 * test::unitDraw(rng) - 5.0);
   return f;
 }
 

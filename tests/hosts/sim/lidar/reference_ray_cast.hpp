@@ -9,7 +9,7 @@
 #include "tp/map/grid_geometry.hpp"
 #include "tp/map/layer.hpp"
 
-namespace tp::sim::test {
+namespace tp::test {
 
 // The flat-topped-column intersection found without any traversal logic: every time at which
 // the ray crosses a grid line is listed and sorted, and each piece between two crossings is
@@ -44,4 +44,4 @@ inline std::optional<double> referenceCast(const GridGeometry& g, const FloatLay
   return std::nullopt;
 }
 
-}  // namespace tp::sim::test
+}  // namespace tp::test

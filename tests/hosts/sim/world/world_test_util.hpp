@@ -15,9 +15,7 @@
 #include "tp/diagnostics.hpp"
 #include "tp/io/synthetic_terrain.hpp"
 
-namespace tp::sim::test {
-
-using tp::test::expectInputError;
+namespace tp::test {
 
 inline std::filesystem::path paperTable() {
   return std::filesystem::path(TP_SOURCE_DIR) / "configs/soils/paper.yaml";
@@ -37,11 +35,11 @@ inline SyntheticTerrainParams smallWorld(std::uint64_t seed, int nx = 203, int n
   return p;
 }
 
-inline SimWorld makeWorld(const SyntheticTerrainParams& p, std::uint64_t seed,
-                          WorldParams params = {}) {
+inline sim::SimWorld makeWorld(const SyntheticTerrainParams& p, std::uint64_t seed,
+                               sim::WorldParams params = {}) {
   std::vector<SyntheticObstacle> obstacles;
   TerrainMap map = generateSyntheticTerrain(p, obstacles);
-  return SimWorld(std::move(map), readSoilTable(paperTable()), params, seed, obstacles);
+  return sim::SimWorld(std::move(map), sim::readSoilTable(paperTable()), params, seed, obstacles);
 }
 
 // A config section's values as the config loader would validate them (errors collected).
@@ -51,4 +49,4 @@ inline ParamValues section(const std::string& yaml, const ParamSchema& schema, D
                          diags);
 }
 
-}  // namespace tp::sim::test
+}  // namespace tp::test
