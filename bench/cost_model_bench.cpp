@@ -15,12 +15,12 @@ tp::Vehicle jackal() {
   return tp::loadVehicleFile(std::string(TP_SOURCE_DIR) + "/configs/vehicles/jackal.yaml");
 }
 
-struct Scene {
+struct CostScene {
   tp::PluginRegistry registry;
   tp::TerrainMap map;
   tp::CostModel model;
 
-  explicit Scene(bool with_attitude, int slope_window = 0) {
+  explicit CostScene(bool with_attitude, int slope_window = 0) {
     registry.addDirectory(TP_PLUGIN_DIR);
     map = tp::generateSyntheticTerrain(tp::SyntheticTerrainParams{});
     std::vector<tp::CostTermInstance> terms;
@@ -43,7 +43,7 @@ struct Scene {
 };
 
 void BM_CostRebuildFullMap(benchmark::State& state) {
-  Scene s(false);
+  CostScene s(false);
   for (auto _ : state) s.model.updateAll(s.map);
   state.counters["cells"] = double(s.map.geometry().cellCount());
 }
@@ -51,7 +51,7 @@ BENCHMARK(BM_CostRebuildFullMap)->Unit(benchmark::kMillisecond);
 
 // Arg: slope's fit_window_cells (0: centred differences; 2: the default scenario's plane fit).
 void BM_CostIncremental300x300(benchmark::State& state) {
-  Scene s(false, int(state.range(0)));
+  CostScene s(false, int(state.range(0)));
   const tp::CellRegion region{300, 300, 600, 600};
   for (auto _ : state) {
     // What a LiDAR footprint does: new heights and labels in one region.
@@ -63,7 +63,7 @@ void BM_CostIncremental300x300(benchmark::State& state) {
 BENCHMARK(BM_CostIncremental300x300)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_EdgeEvaluate1m(benchmark::State& state) {
-  Scene s(true);
+  CostScene s(true);
   tp::EdgeEvaluator e(s.map, s.model, jackal());
   // 1 m primitives: arcs of radius 0.5-2 m and straights, at many places and headings.
   std::vector<tp::Primitive> edges;

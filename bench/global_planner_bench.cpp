@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 
+#include "sample_stats.hpp"
 #include "sim_settings.hpp"
 #include "tp/pipeline/pipeline_assembly.hpp"
 
@@ -33,19 +34,13 @@ struct World {
   }
 };
 
-World& world() {
+World& plannerWorld() {
   static World w;
   return w;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::size_t(std::ceil(q * double(v.size()))) - 1];
-}
-
 void plan(benchmark::State& state, bool first_solution, double budget_s) {
-  World& w = world();
+  World& w = plannerWorld();
   std::vector<double> ms, costs;
   std::size_t i = 0, found = 0;
   for (auto _ : state) {
@@ -63,8 +58,8 @@ void plan(benchmark::State& state, bool first_solution, double budget_s) {
     if (result.status.ok()) ++found, ms.push_back(elapsed), costs.push_back(result.cost);
   }
   state.counters["success"] = double(found) / double(i);
-  state.counters["first_ms_p50"] = percentile(ms, 0.5);
-  state.counters["first_ms_p90"] = percentile(ms, 0.9);
+  state.counters["first_ms_p50"] = tp::hosts::nearestRank(ms, 0.5);
+  state.counters["first_ms_p90"] = tp::hosts::nearestRank(ms, 0.9);
 }
 
 void BM_VdRrtStarFirstSolution(benchmark::State& state) { plan(state, true, 2.0); }

@@ -24,14 +24,14 @@ struct BenchWorld {
   }
 };
 
-const BenchWorld& world() {
+const BenchWorld& lidarWorld() {
   static const BenchWorld w;
   return w;
 }
 
 // The vehicle at (x, y) on the bare ground there, heading `yaw`.
 Eigen::Isometry3d poseAt(const tp::sim::LidarEmulator& lidar, double x, double y, double yaw) {
-  const double z = world().map.sampleBilinear(tp::layers::kElevation, {x, y});
+  const double z = lidarWorld().map.sampleBilinear(tp::layers::kElevation, {x, y});
   return lidar.sensorToWorld({x, y, z}, yaw, 0.0, 0.0);
 }
 
@@ -44,7 +44,7 @@ void reportPerRay(benchmark::State& state, const tp::sim::LidarEmulator& lidar,
 }
 
 void BM_LidarScanAtMapCentre(benchmark::State& state) {
-  const tp::sim::LidarEmulator lidar({}, world().map.geometry(), world().surface);
+  const tp::sim::LidarEmulator lidar({}, lidarWorld().map.geometry(), lidarWorld().surface);
   const Eigen::Isometry3d pose = poseAt(lidar, 51.2, 51.2, 0.0);
   std::mt19937_64 rng(1);
   std::size_t points = 0;
@@ -59,7 +59,7 @@ BENCHMARK(BM_LidarScanAtMapCentre)->Unit(benchmark::kMicrosecond);
 
 // Poses on a 5 x 5 grid around the centre, headings varied, so no single view dominates.
 void BM_LidarScanMovingPose(benchmark::State& state) {
-  const tp::sim::LidarEmulator lidar({}, world().map.geometry(), world().surface);
+  const tp::sim::LidarEmulator lidar({}, lidarWorld().map.geometry(), lidarWorld().surface);
   std::vector<Eigen::Isometry3d> poses;
   for (int i = 0; i < 25; ++i)
     poses.push_back(poseAt(lidar, 41.2 + 5.0 * (i % 5), 41.2 + 5.0 * (i / 5), 0.7 * i));
@@ -77,7 +77,7 @@ BENCHMARK(BM_LidarScanMovingPose)->Unit(benchmark::kMicrosecond);
 // Once per world: the max-pyramid over the 1024 x 1024 surface.
 void BM_LidarEmulatorBuild(benchmark::State& state) {
   for (auto _ : state) {
-    const tp::sim::LidarEmulator lidar({}, world().map.geometry(), world().surface);
+    const tp::sim::LidarEmulator lidar({}, lidarWorld().map.geometry(), lidarWorld().surface);
     benchmark::DoNotOptimize(&lidar);
   }
 }

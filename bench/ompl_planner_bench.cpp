@@ -15,12 +15,12 @@
 
 namespace {
 
-struct Scene {
+struct OmplScene {
   tp::PluginRegistry registry;
   tp::PipelineConfig config;
   tp::AssembledPipeline pipeline;
 
-  Scene() {
+  OmplScene() {
     registry.addDirectory(TP_PLUGIN_DIR);
     config = tp::loadPipelineConfig(
         std::string(TP_SOURCE_DIR) + "/configs/planners/rrt_star_geometric.yaml", registry,
@@ -45,13 +45,13 @@ struct Scene {
   }
 };
 
-Scene& scene() {
-  static Scene s;  // the map and its cost layers take seconds to build: once per process
+OmplScene& omplScene() {
+  static OmplScene s;  // the map and its cost layers take seconds to build: once per process
   return s;
 }
 
 void BM_OmplRrtStarDubins(benchmark::State& state, const char* nearest_neighbors) {
-  Scene& s = scene();
+  OmplScene& s = omplScene();
   auto planner = s.planner(nearest_neighbors);
   const auto iterations = std::uint64_t(state.range(0));
   tp::PlanRequest request;

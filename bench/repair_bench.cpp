@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sample_stats.hpp"
 #include "tp/config/pipeline_config.hpp"
 #include "tp/motion/primitive_sampler.hpp"
 #include "tp/motion/state_lattice.hpp"
@@ -72,7 +73,7 @@ struct RepairScene {
   }
 };
 
-RepairScene& scene() {
+RepairScene& repairScene() {
   static RepairScene s;
   return s;
 }
@@ -81,11 +82,6 @@ tp::RepairRequest at(const tp::Pose2& p) {
   tp::RepairRequest r;
   r.vehicle = p;
   return r;
-}
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
 }
 
 // Expansions of a repairer made afresh on the current map for the same query.
@@ -112,16 +108,16 @@ void report(benchmark::State& state, const std::vector<double>& ms, double expan
   state.counters["search_ms"] = last.stats.at("ms");
   state.counters["edge_evaluations"] = last.stats.at("edge_evaluations");
   state.counters["evaluator_evaluations"] = last.stats.at("evaluator_evaluations");
-  state.counters["p50_ms"] = percentile(ms, 0.5);
-  state.counters["p99_ms"] = percentile(ms, 0.99);
-  state.counters["max_ms"] = percentile(ms, 1.0);
+  state.counters["p50_ms"] = tp::hosts::nearestRank(ms, 0.5);
+  state.counters["p99_ms"] = tp::hosts::nearestRank(ms, 0.99);
+  state.counters["max_ms"] = tp::hosts::nearestRank(ms, 1.0);
   state.counters["expansions"] = expansions;
   state.counters["scratch_expansions"] = scratch;
   state.counters["ratio"] = expansions > 0 ? scratch / expansions : 0.0;
 }
 
 void BM_RepairFirst(benchmark::State& state) {
-  RepairScene& s = scene();
+  RepairScene& s = repairScene();
   tp::LocalRepairer& r = *s.pipeline.local_repairer;
   const tp::Pose2 vehicle{30.0, 50.0, 0.0};
   std::vector<double> ms;
@@ -150,7 +146,7 @@ void BM_RepairFirst(benchmark::State& state) {
 BENCHMARK(BM_RepairFirst)->Name("Repair/first")->Unit(benchmark::kMillisecond)->Iterations(200);
 
 void BM_RepairSuccessive(benchmark::State& state) {
-  RepairScene& s = scene();
+  RepairScene& s = repairScene();
   tp::LocalRepairer& r = *s.pipeline.local_repairer;
   const tp::Pose2 vehicle{30.0, 50.0, 0.0};
   const auto& lattice = s.pipeline.primitives->lattice();

@@ -7,6 +7,7 @@
 #include "bench_summary.hpp"
 #include "cairo_handles.hpp"
 #include "plot_parts.hpp"
+#include "sample_stats.hpp"
 
 namespace tp::bench {
 
@@ -140,8 +141,9 @@ std::vector<std::vector<double>> ratiosOf(const json& planners, const std::vecto
 void boxPlot(cairo_t* cr, const Axis& a, double x, double w, const std::vector<double>& v,
              const Rgb& colour) {
   if (v.empty()) return;
-  const double q1 = percentile(v, 0.25), q2 = percentile(v, 0.5), q3 = percentile(v, 0.75);
-  const double p5 = percentile(v, 0.05), p95 = percentile(v, 0.95);
+  const double q1 = hosts::nearestRank(v, 0.25), q2 = hosts::nearestRank(v, 0.5),
+               q3 = hosts::nearestRank(v, 0.75);
+  const double p5 = hosts::nearestRank(v, 0.05), p95 = hosts::nearestRank(v, 0.95);
   hosts::setColour(cr, colour, 0.8);
   cairo_rectangle(cr, x, a.y(q3), w, a.y(q1) - a.y(q3));
   cairo_fill(cr);

@@ -6,6 +6,8 @@
 #include <numeric>
 #include <tuple>
 
+#include "sample_stats.hpp"
+
 namespace tp::bench {
 
 using nlohmann::json;
@@ -19,13 +21,6 @@ Moments moments(const std::vector<double>& v) {
   for (double x : v) ss += (x - m.mean) * (x - m.mean);
   m.sd = v.size() > 1 ? std::sqrt(ss / double(v.size() - 1)) : 0.0;
   return m;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const auto rank = std::size_t(std::ceil(p * double(v.size())));
-  return v[std::max<std::size_t>(rank, 1) - 1];
 }
 
 namespace {
@@ -95,12 +90,12 @@ json summaryOf(const RowMeta& row, const std::vector<const TrialRow*>& rows,
           {"path_length_m", momentsJson(length)},
           {"cpu_ms", momentsJson(cpu)},
           {"repair_ms",
-           {{"p50", number(percentile(repair, 0.5))},
-            {"p99", number(percentile(repair, 0.99))},
+           {{"p50", number(hosts::nearestRank(repair, 0.5))},
+            {"p99", number(hosts::nearestRank(repair, 0.99))},
             {"n", repair.size()}}},
           {"cost_ratio",
            {{"mean", ratio.empty() ? json(nullptr) : json(moments(ratio).mean)},
-            {"p95", number(percentile(ratio, 0.95))},
+            {"p95", number(hosts::nearestRank(ratio, 0.95))},
             {"n", ratio.size()}}},
           {"failures", failures},
           {"repairs", repairs},

@@ -17,10 +17,6 @@ struct Moments {
 };
 Moments moments(const std::vector<double>& values);
 
-// Nearest-rank percentile (as hosts::sampleStats: p99 of 20 values is the largest); NaN when
-// empty.
-double percentile(std::vector<double> values, double p);
-
 // The per-planner statistics of summary.json's `planners` list, in the rows' order:
 //   trials, successes, success_pct; feasible_trials and success_feasible_pct (successes among
 //   the trials the oracle found feasible; a trial without an oracle verdict, e.g. a crashed

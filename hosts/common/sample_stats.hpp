@@ -13,4 +13,7 @@ struct SampleStats {
 
 SampleStats sampleStats(std::vector<double> values);
 
+// The nearest-rank p-quantile (0 < p <= 1) of `values`; NaN when there are none.
+double nearestRank(std::vector<double> values, double p);
+
 }  // namespace tp::hosts

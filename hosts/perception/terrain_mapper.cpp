@@ -1,6 +1,5 @@
 #include "terrain_mapper.hpp"
 
-#include <pcl/common/transforms.h>
 #include <pcl/filters/voxel_grid.h>
 
 #include <algorithm>
@@ -61,7 +60,6 @@ TerrainMapper::TerrainMapper(TerrainMap& belief, MappingParams params)
       hits_(belief.geometry().resolution(), belief.geometry().nx(), belief.geometry().ny()),
       ground_(mosaic_, hits_, priorOf(belief), params_),
       octree_(params_),
-      in_range_(new pcl::PointCloud<pcl::PointXYZ>),
       local_cloud_(new pcl::PointCloud<pcl::PointXYZ>),
       touched_(local_.nx(), local_.ny()),
       elevation_changed_(local_.nx(), local_.ny()),
@@ -119,45 +117,42 @@ std::vector<MapChange> TerrainMapper::integrate(const LidarScan& scan) {
   return finish();
 }
 
-void TerrainMapper::cropAndTransform(const LidarScan& scan, const Eigen::Isometry3d& to_local) {
-  const auto t0 = SteadyClock::now();
-  const double lo = params_.min_range_m * params_.min_range_m;
-  const double hi = params_.max_range_m * params_.max_range_m;
-  in_range_->clear();
-  in_range_->reserve(scan.cloud.size());
-  for (const pcl::PointXYZ& p : scan.cloud) {
-    const double r2 = double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z;
-    if (r2 >= lo && r2 <= hi) in_range_->push_back(p);  // also drops NaN
-  }
-  // In double up to here: the map origin may be a UTM coordinate, the local frame is small.
-  const Eigen::Affine3f to_local_f(to_local.matrix().cast<float>());
-  if (in_range_->empty()) {
-    local_cloud_->clear();  // (PCL warns about assigning an empty cloud)
-  } else {
-    pcl::transformPointCloud(*in_range_, *local_cloud_, to_local_f);
-    binBeyond(to_local.translation().cast<float>());
-  }
-  last_.points_in = std::int64_t(scan.cloud.size());
-  last_.points_in_range = std::int64_t(in_range_->size());
-  last_.transform_ms = msSince(t0);
-}
-
+// One pass over the cloud (a 64k-point scan is memory-bound: three passes cost three times):
+// the range crop, the move into the map's local frame, and the bin-beyond shift.
+//
 // Each return is moved hit_depth_m farther from the sensor, horizontally, before it is binned:
 // the surface it came from lies within the range noise of it, so a return off an obstacle's face
 // (whose cell lies behind the face) would otherwise fall, half the time, into the free cell in
 // front of it, which the mosaic would then hold at the face's height and the occupancy would
 // mark. On the ground the move is along the surface: the height is that of a point hit_depth_m
 // away, a few millimetres off on a slope.
-void TerrainMapper::binBeyond(const Eigen::Vector3f& origin) {
+void TerrainMapper::cropAndTransform(const LidarScan& scan, const Eigen::Isometry3d& to_local) {
+  const auto t0 = SteadyClock::now();
+  const double lo = params_.min_range_m * params_.min_range_m;
+  const double hi = params_.max_range_m * params_.max_range_m;
+  // The pose in double up to here: the map origin may be a UTM coordinate, the local frame is
+  // small.
+  const Eigen::Matrix3f rotation = to_local.linear().cast<float>();
+  const Eigen::Vector3f origin = to_local.translation().cast<float>();
   const auto depth = float(params_.hit_depth_m);
-  if (depth == 0.0f) return;
-  for (pcl::PointXYZ& p : *local_cloud_) {
-    const float dx = p.x - origin.x(), dy = p.y - origin.y();
-    const float d = std::hypot(dx, dy);
-    if (d <= 0.0f) continue;
-    p.x += depth * dx / d;
-    p.y += depth * dy / d;
+  local_cloud_->clear();
+  local_cloud_->reserve(scan.cloud.size());
+  for (const pcl::PointXYZ& p : scan.cloud) {
+    const double r2 = double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z;
+    if (!(r2 >= lo && r2 <= hi)) continue;  // also drops NaN
+    const Eigen::Vector3f ray = rotation * p.getVector3fMap();
+    pcl::PointXYZ q(ray.x() + origin.x(), ray.y() + origin.y(), ray.z() + origin.z());
+    const float d2 = ray.x() * ray.x() + ray.y() * ray.y();
+    if (depth != 0.0f && d2 > 0.0f) {
+      const float shift = depth / std::sqrt(d2);
+      q.x += shift * ray.x();
+      q.y += shift * ray.y();
+    }
+    local_cloud_->push_back(q);
   }
+  last_.points_in = std::int64_t(scan.cloud.size());
+  last_.points_in_range = std::int64_t(local_cloud_->size());
+  last_.transform_ms = msSince(t0);
 }
 
 void TerrainMapper::voxelFilter() {

@@ -85,7 +85,6 @@ class TerrainMapper {
   };
 
   void cropAndTransform(const LidarScan& scan, const Eigen::Isometry3d& sensor_to_local);
-  void binBeyond(const Eigen::Vector3f& origin);
   void voxelFilter();
   void fuseElevation(const Eigen::Vector3f& origin);
   void writeElevation();
@@ -126,7 +125,7 @@ class TerrainMapper {
   OccupancyOctree octree_;
   std::unique_ptr<SoilVotes> soil_votes_;  // made on the first observation
 
-  pcl::PointCloud<pcl::PointXYZ>::Ptr in_range_, local_cloud_;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr local_cloud_;
   pcl::PointCloud<pcl::PointXYZ> filtered_;
   std::vector<float> return_ground_;   // per filtered return: the ground under it (NaN: unknown)
   std::vector<float> clear_fraction_;  // per filtered return: the part of its ray to clear

@@ -11,4 +11,10 @@ AssembledPipeline assembleTestPipeline(const TempDir& dir, const std::string& co
   return assemblePipeline(loadPipelineConfig(file, registry), registry, edit);
 }
 
+void boxInTheGoal(TerrainMap& m) {
+  auto& occ = m.floatLayer(layers::kOccupancy);
+  for (int i = 180; i <= 260; ++i) occ(i, 180) = occ(i, 260) = occ(180, i) = occ(260, i) = 1.0f;
+  occ(50, 50) = 1.0f;
+}
+
 }  // namespace tp::test

@@ -12,4 +12,8 @@ namespace tp::test {
 AssembledPipeline assembleTestPipeline(const TempDir& dir, const std::string& config_text,
                                        const MapEdit& edit = {});
 
+// The planners' outcome tests' map edit: a closed box of obstacle cells (180 to 260 on both
+// axes) around their goal, and one obstacle cell at (50, 50) for a start inside an obstacle.
+void boxInTheGoal(TerrainMap& m);
+
 }  // namespace tp::test

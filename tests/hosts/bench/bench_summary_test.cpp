@@ -22,16 +22,6 @@ TEST(Moments, SampleStandardDeviation) {
   EXPECT_EQ(moments({}).n, 0u);
 }
 
-TEST(Percentile, NearestRank) {
-  std::vector<double> v;
-  for (int i = 20; i >= 1; --i) v.push_back(i);  // unsorted on purpose
-  EXPECT_EQ(percentile(v, 0.5), 10.0);
-  EXPECT_EQ(percentile(v, 0.95), 19.0);
-  EXPECT_EQ(percentile(v, 0.99), 20.0);
-  EXPECT_EQ(percentile({7}, 0.99), 7.0);
-  EXPECT_TRUE(std::isnan(percentile({}, 0.5)));
-}
-
 // Every number checked against the hand computation in synthetic_rows.cpp's comments.
 TEST(PlannerSummaries, MatchHandComputedValues) {
   const auto s = plannerSummaries(test::syntheticMeta(), test::syntheticRows());

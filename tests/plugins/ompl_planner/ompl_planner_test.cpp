@@ -315,12 +315,7 @@ TEST(OmplPlanner, TerrainObjectiveWithObstacleOnlyValidityIsRefused) {
 TEST(OmplPlanner, TypedOutcomesForBadEndpointsAndUnreachableGoals) {
   test::TempDir dir;
   AssembledPipeline p =
-      test::assembleTestPipeline(dir, omplConfig("planner: BITstar"), [](TerrainMap& m) {
-        auto& occ = m.floatLayer(layers::kOccupancy);
-        for (int i = 180; i <= 260; ++i)
-          occ(i, 180) = occ(i, 260) = occ(180, i) = occ(260, i) = 1.0f;
-        occ(50, 50) = 1.0f;
-      });
+      test::assembleTestPipeline(dir, omplConfig("planner: BITstar"), test::boxInTheGoal);
   auto outcome = [&](Pose2 s, Pose2 g) {
     return p.global_planner->plan(omplRequest(s, g, 1500)).status.outcome;
   };

@@ -98,12 +98,7 @@ TEST(VdRrtStar, TypedOutcomesForBadEndpointsAndUnreachableGoals) {
   test::TempDir dir;
   // A closed box of obstacles around the goal.
   AssembledPipeline p =
-      test::assembleTestPipeline(dir, rrtStarConfig(", max_iterations: 2000"), [](TerrainMap& m) {
-        auto& occ = m.floatLayer(layers::kOccupancy);
-        for (int i = 180; i <= 260; ++i)
-          occ(i, 180) = occ(i, 260) = occ(180, i) = occ(260, i) = 1.0f;
-        occ(50, 50) = 1.0f;
-      });
+      test::assembleTestPipeline(dir, rrtStarConfig(", max_iterations: 2000"), test::boxInTheGoal);
   EXPECT_EQ(p.global_planner->plan(rrtStarRequest({-1, 3, 0}, {25, 24, 0}, 1)).status.outcome,
             PlanOutcome::start_off_map);
   EXPECT_EQ(p.global_planner->plan(rrtStarRequest({3, 3, 0}, {25, 40, 0}, 1)).status.outcome,
