@@ -117,8 +117,8 @@ std::vector<MapChange> TerrainMapper::integrate(const LidarScan& scan) {
   return finish();
 }
 
-// One pass over the cloud (a 64k-point scan is memory-bound: three passes cost three times):
-// the range crop, the move into the map's local frame, and the bin-beyond shift.
+// One pass over the cloud: the range crop, the move into the map's local frame and the
+// bin-beyond shift (three passes took twice as long: docs/performance.md, session 13).
 //
 // Each return is moved hit_depth_m farther from the sensor, horizontally, before it is binned:
 // the surface it came from lies within the range noise of it, so a return off an obstacle's face
@@ -130,8 +130,8 @@ void TerrainMapper::cropAndTransform(const LidarScan& scan, const Eigen::Isometr
   const auto t0 = SteadyClock::now();
   const double lo = params_.min_range_m * params_.min_range_m;
   const double hi = params_.max_range_m * params_.max_range_m;
-  // The pose in double up to here: the map origin may be a UTM coordinate, the local frame is
-  // small.
+  // The pose is double up to here (the map origin may be a UTM coordinate); the local frame is
+  // small enough for float.
   const Eigen::Matrix3f rotation = to_local.linear().cast<float>();
   const Eigen::Vector3f origin = to_local.translation().cast<float>();
   const auto depth = float(params_.hit_depth_m);
