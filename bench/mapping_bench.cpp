@@ -127,7 +127,9 @@ void mappingScan(benchmark::State& state, const tp::test::LidarModel& lidar) {
   state.counters["occ_cells"] = double(total.occupancy_cells_changed) / n;
   state.counters["region_cells"] = double(region_cells) / n;
   state.counters["rechecked"] = double(total.columns_rechecked) / n;
-  state.counters["free_voxels"] = double(total.octree_free_voxels) / n;
+  const double octree_scans = double(std::max<std::int64_t>(1, total.octree_scans));
+  state.counters["free_voxels"] = double(total.octree_free_voxels) / octree_scans;
+  state.counters["occ_voxels"] = double(total.octree_occupied_voxels) / octree_scans;
   state.counters["octree_nodes"] = double(mapper->octree().nodeCount());
 }
 void BM_MappingScan(benchmark::State& state) { mappingScan(state, spec16()); }

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "mapping_params.hpp"
+#include "scan_key_set.hpp"
 
 namespace tp::perception {
 
@@ -16,17 +17,12 @@ namespace tp::perception {
 // the belief projection cares about: up into occupied (above occupancy_threshold), or down out
 // of occupied or into confidently free (at or below clear_max_probability). Only a crossing
 // can change a cell's verdict, so the mapper re-projects only where one happened.
+// Kept from scan to scan, so that its sets' storage is reused.
 struct OctreeUpdate {
-  octomap::KeySet free;
-  octomap::KeySet occupied;
+  ScanKeySet free;
+  ScanKeySet occupied;
   std::vector<octomap::OcTreeKey> became_free;  // or stopped being occupied
   std::vector<octomap::OcTreeKey> became_occupied;
-  void clear() {
-    free.clear();
-    occupied.clear();
-    became_free.clear();
-    became_occupied.clear();
-  }
 };
 
 // What a column's obstacle band says about its cell.
@@ -48,7 +44,8 @@ enum class BandVerdict : std::uint8_t {
 // from the sensor worth clearing: the mapper stops a ray where it sinks below the lowest voxel
 // any obstacle band can hold, and at clearing_range_m (costmap_2d's raytrace_range). Ray
 // casting is what costs, and the tail of a ground return's ray runs through voxels that are
-// never looked at. Rays that end in the same voxel are cast once.
+// never looked at. Rays that end in the same voxel are cast once, and the voxels they cross are
+// told apart by ScanKeySet rather than a hash set.
 class OccupancyOctree {
  public:
   explicit OccupancyOctree(const MappingParams& params);
@@ -84,9 +81,14 @@ class OccupancyOctree {
   int clear_min_free_;
   int prune_every_;
   std::int64_t inserts_ = 0;
+  // The returns' keys and where their rays stop, into hits_ and ends_.
+  void keysOf(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<float>& clear_fraction,
+              const octomap::point3d& origin);
+  void castRays(const octomap::point3d& origin, OctreeUpdate& update);
   void applyUpdate(OctreeUpdate& update);
   // Scratch reused across scans (no allocation per scan once warm).
-  octomap::KeySet ray_ends_;
+  std::vector<octomap::OcTreeKey> hits_, ends_;
+  ScanKeySet ray_ends_;
   octomap::KeyRay ray_;
 };
 

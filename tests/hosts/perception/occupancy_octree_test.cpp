@@ -2,6 +2,10 @@
 
 #include "occupancy_octree.hpp"
 
+#include <map>
+#include <random>
+#include <tuple>
+
 namespace tp::perception {
 namespace {
 
@@ -33,12 +37,12 @@ TEST(OccupancyOctree, RayClearsUpToTheEndpointWhichIsOccupied) {
   OctreeUpdate u;
   t.insert(cloudOf({end}), {}, o, u);
   ASSERT_EQ(u.occupied.size(), 1u);
-  const octomap::OcTreeKey hit = *u.occupied.begin();
+  const octomap::OcTreeKey hit = u.occupied.keys().front();
   EXPECT_EQ(OccupancyOctree::indexOf(hit, 0), 25);
   EXPECT_EQ(OccupancyOctree::indexOf(hit, 2), 2);
   EXPECT_EQ(u.free.size(), 25u);  // voxels 0..24 along x
-  for (const auto& k : u.free) {
-    EXPECT_EQ(u.occupied.count(k), 0u);
+  for (const auto& k : u.free.keys()) {
+    EXPECT_FALSE(u.occupied.contains(k));
     EXPECT_EQ(OccupancyOctree::indexOf(k, 1), 0);
     EXPECT_EQ(OccupancyOctree::indexOf(k, 2), 2);
   }
@@ -60,10 +64,10 @@ TEST(OccupancyOctree, FarReturnsMarkTheirEndpointButClearOnlyToTheClearingRange)
   t.insert(cloudOf({far, near}), {}, o, u);
   EXPECT_EQ(u.occupied.size(), 2u);
   double farthest_free = 0;
-  for (const auto& k : u.free) farthest_free = std::max(farthest_free, distance(t, k, o));
+  for (const auto& k : u.free.keys()) farthest_free = std::max(farthest_free, distance(t, k, o));
   EXPECT_LE(farthest_free, p.clearing_range_m + 2 * t.resolution());
   EXPECT_GE(farthest_free, p.clearing_range_m - t.resolution());
-  for (const auto& k : u.occupied) {
+  for (const auto& k : u.occupied.keys()) {
     const double d = distance(t, k, o);
     EXPECT_TRUE(std::abs(d - (far - o).norm()) < 0.2 || std::abs(d - (near - o).norm()) < 0.2) << d;
   }
@@ -75,9 +79,9 @@ TEST(OccupancyOctree, AClearFractionStopsTheRayButNotTheHit) {
   OctreeUpdate u;
   t.insert(cloudOf({end}), {0.5f}, o, u);
   ASSERT_EQ(u.occupied.size(), 1u);
-  EXPECT_EQ(OccupancyOctree::indexOf(*u.occupied.begin(), 0), 40);
+  EXPECT_EQ(OccupancyOctree::indexOf(u.occupied.keys().front(), 0), 40);
   EXPECT_EQ(u.free.size(), 20u);  // voxels 0..19: the ray stops in voxel 20, at 4.1 m
-  for (const auto& k : u.free) EXPECT_LT(OccupancyOctree::indexOf(k, 0), 20);
+  for (const auto& k : u.free.keys()) EXPECT_LT(OccupancyOctree::indexOf(k, 0), 20);
   t.insert(cloudOf({end}), {0.0f}, o, u);
   EXPECT_TRUE(u.free.empty());
   EXPECT_EQ(u.occupied.size(), 1u);
@@ -99,11 +103,60 @@ TEST(OccupancyOctree, PruningKeepsEveryAnswer) {
   }
   EXPECT_LT(a.nodeCount(), b.nodeCount());
   for (const auto* set : {&ub.free, &ub.occupied})
-    for (const auto& k : *set) {
+    for (const auto& k : set->keys()) {
       const int ix = OccupancyOctree::indexOf(k, 0), iy = OccupancyOctree::indexOf(k, 1),
                 iz = OccupancyOctree::indexOf(k, 2);
       EXPECT_EQ(a.band(ix, iy, iz, iz), b.band(ix, iy, iz, iz));
     }
+}
+
+// With whole rays and no clearing limit a scan goes in exactly as OctoMap's own
+// insertPointCloud(..., lazy_eval = true, discretize = true) puts it: the same leaves with the
+// same log-odds, scan after scan (an independent reference for the ray casting, the
+// de-duplication and "occupied wins").
+TEST(OccupancyOctree, WholeRaysGiveOctoMapsOwnInsertPointCloud) {
+  MappingParams p;
+  p.clearing_range_m = p.max_range_m;
+  p.prune_every_n_scans = 1000;
+  OccupancyOctree ours(p);
+  octomap::OcTree reference(p.octree_resolution_m);
+  reference.setProbHit(p.prob_hit);
+  reference.setProbMiss(p.prob_miss);
+  reference.setClampingThresMin(p.clamping_min);
+  reference.setClampingThresMax(p.clamping_max);
+  reference.setOccupancyThres(p.occupancy_threshold);
+  std::mt19937_64 rng(11);
+  auto uniform = [&](double lo, double hi) {
+    return float(lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53);
+  };
+  OctreeUpdate u;
+  for (int scan = 0; scan < 6; ++scan) {
+    const Eigen::Vector3f o(uniform(-1, 1), uniform(-1, 1), uniform(0.3, 1.5));
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    octomap::Pointcloud scan_points;
+    for (int i = 0; i < 3000; ++i) {
+      // Ground returns, and a wall the rays of the next scans cross again.
+      const bool wall = i % 4 == 0;
+      const pcl::PointXYZ q(wall ? 6.0f : uniform(-12, 12), uniform(-12, 12),
+                            wall ? uniform(0, 2) : uniform(-0.1, 0.1));
+      cloud.push_back(q);
+      scan_points.push_back(q.x, q.y, q.z);
+    }
+    ours.insert(cloud, {}, o, u);
+    reference.insertPointCloud(scan_points, octomap::point3d(o.x(), o.y(), o.z()), -1.0, true,
+                               true);
+    ASSERT_FALSE(u.free.empty());
+    std::map<std::tuple<int, int, int>, float> want;
+    for (auto it = reference.begin_leafs(); it != reference.end_leafs(); ++it)
+      want[{it.getKey()[0], it.getKey()[1], it.getKey()[2]}] = it->getLogOdds();
+    std::size_t leaves = 0;
+    for (auto it = ours.tree().begin_leafs(); it != ours.tree().end_leafs(); ++it, ++leaves) {
+      const auto found = want.find({it.getKey()[0], it.getKey()[1], it.getKey()[2]});
+      ASSERT_NE(found, want.end()) << "scan " << scan;
+      ASSERT_EQ(found->second, it->getLogOdds()) << "scan " << scan;
+    }
+    EXPECT_EQ(leaves, want.size()) << "scan " << scan;
+  }
 }
 
 }  // namespace
