@@ -29,29 +29,10 @@ void ScanKeySet::reset(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& h
   ++generation_;
 }
 
-std::size_t ScanKeySet::slot(const octomap::OcTreeKey& key) const {
-  const unsigned x = unsigned(int(key[0]) - lo_[0]), y = unsigned(int(key[1]) - lo_[1]),
-                 z = unsigned(int(key[2]) - lo_[2]);
-  // One unsigned comparison per axis: a key below the window wraps to a large value.
-  if (x >= unsigned(size_[0]) || y >= unsigned(size_[1]) || z >= unsigned(size_[2])) return npos;
-  return (std::size_t(z) * std::size_t(size_[1]) + y) * std::size_t(size_[0]) + x;
-}
-
-bool ScanKeySet::insert(const octomap::OcTreeKey& key) {
-  const std::size_t s = slot(key);
-  if (s == npos) {
-    if (!outside_.insert(key).second) return false;
-  } else {
-    if (stamps_[s] == generation_) return false;
-    stamps_[s] = generation_;
-  }
+bool ScanKeySet::insertOutside(const octomap::OcTreeKey& key) {
+  if (!outside_.insert(key).second) return false;
   keys_.push_back(key);
   return true;
-}
-
-bool ScanKeySet::contains(const octomap::OcTreeKey& key) const {
-  const std::size_t s = slot(key);
-  return s == npos ? outside_.count(key) != 0 : stamps_[s] == generation_;
 }
 
 }  // namespace tp::perception

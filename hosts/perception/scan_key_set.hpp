@@ -20,9 +20,19 @@ class ScanKeySet {
 
   // Empties the set for keys expected in lo..hi (inclusive on each axis).
   void reset(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi);
-  // False if the key was in already.
-  bool insert(const octomap::OcTreeKey& key);
-  bool contains(const octomap::OcTreeKey& key) const;
+  // False if the key was in already. Inline: a scan calls these ~400 000 times.
+  bool insert(const octomap::OcTreeKey& key) {
+    const std::size_t s = slot(key);
+    if (s == npos) return insertOutside(key);
+    if (stamps_[s] == generation_) return false;
+    stamps_[s] = generation_;
+    keys_.push_back(key);
+    return true;
+  }
+  bool contains(const octomap::OcTreeKey& key) const {
+    const std::size_t s = slot(key);
+    return s == npos ? outside_.count(key) != 0 : stamps_[s] == generation_;
+  }
 
   const std::vector<octomap::OcTreeKey>& keys() const { return keys_; }
   std::size_t size() const { return keys_.size(); }
@@ -32,9 +42,16 @@ class ScanKeySet {
   std::size_t windowVoxels() const { return std::size_t(size_[0]) * size_[1] * size_[2]; }
 
  private:
-  // The stamp's index, or npos when the key lies outside the window.
-  std::size_t slot(const octomap::OcTreeKey& key) const;
   static constexpr std::size_t npos = ~std::size_t(0);
+  // The stamp's index, or npos when the key lies outside the window.
+  std::size_t slot(const octomap::OcTreeKey& key) const {
+    // One unsigned comparison per axis: a key below the window wraps to a large value.
+    const unsigned x = unsigned(int(key[0]) - lo_[0]), y = unsigned(int(key[1]) - lo_[1]),
+                   z = unsigned(int(key[2]) - lo_[2]);
+    if (x >= unsigned(size_[0]) || y >= unsigned(size_[1]) || z >= unsigned(size_[2])) return npos;
+    return (std::size_t(z) * std::size_t(size_[1]) + y) * std::size_t(size_[0]) + x;
+  }
+  bool insertOutside(const octomap::OcTreeKey& key);
 
   int lo_[3] = {0, 0, 0};
   int size_[3] = {0, 0, 0};
