@@ -30,7 +30,8 @@ GroundModel::GroundModel(const ElevationMosaic& mosaic, const CellHits& hits, Fl
     for (int dx = -radius_; dx <= radius_; ++dx) {
       const double d = res * std::hypot(dx, dy);
       if ((dx == 0 && dy == 0) || d > params.ground_radius_m + 1e-9) continue;
-      offsets_.push_back({dx, dy, float(params.ground_step_m + params.ground_slope * d)});
+      offsets_.push_back({dx, dy, std::ptrdiff_t(dy) * nx_ + dx,
+                          float(params.ground_step_m + params.ground_slope * d)});
     }
   // Nearest first; ties in a fixed order, so that every loop over the window is deterministic.
   std::stable_sort(offsets_.begin(), offsets_.end(),
@@ -41,14 +42,16 @@ template <bool kChecked>
 GroundModel::Neighbourhood GroundModel::neighbourhood(CellIndex c) const {
   Neighbourhood n{std::numeric_limits<float>::infinity(), false, false, false};
   const float r = residual_[c];  // NaN where unobserved: then no neighbour supports it
+  // By linear index: away from the edges every neighbour is on the map.
+  const float* residual = residual_.data().data() + index(c);
+  const std::uint8_t* stands = stands_.data() + index(c);
   for (const Offset& o : offsets_) {
-    const CellIndex q{c.ix + o.dx, c.iy + o.dy};
-    if (kChecked && !onMap(q)) continue;
-    const float rq = residual_[q];
+    if (kChecked && !onMap({c.ix + o.dx, c.iy + o.dy})) continue;
+    const float rq = residual[o.linear];
     if (std::isnan(rq)) continue;
     n.bound = std::min(n.bound, rq + o.allowance - step_);
     n.any = true;
-    if (stands(q)) {
+    if (stands[o.linear] != 0) {
       n.standing = true;
     } else if (std::abs(rq - r) <= o.allowance) {
       n.support = true;

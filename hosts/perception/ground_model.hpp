@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -90,7 +91,8 @@ class GroundModel {
  private:
   struct Offset {
     int dx, dy;
-    float allowance;  // ground_step_m + ground_slope * distance [m]
+    std::ptrdiff_t linear;  // dy * nx + dx
+    float allowance;        // ground_step_m + ground_slope * distance [m]
   };
   // Over the observed cells within the radius (c excluded): the bound on c's residual (without
   // the step), whether there is any, whether one that does not stand is level with c, and

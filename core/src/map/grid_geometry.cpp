@@ -22,24 +22,6 @@ GridGeometry::GridGeometry(Eigen::Vector2d origin, double resolution, int nx, in
   if (!origin.allFinite()) throw InputError("grid origin must be finite");
 }
 
-bool GridGeometry::containsWorld(const Eigen::Vector2d& p) const {
-  const Eigen::Vector2d d = p - origin_;
-  return d.x() >= 0.0 && d.y() >= 0.0 && d.x() < nx_ * resolution_ && d.y() < ny_ * resolution_;
-}
-
-CellIndex GridGeometry::cellAtUnchecked(const Eigen::Vector2d& p) const {
-  const Eigen::Vector2d d = (p - origin_) * inv_resolution_;
-  return {int(std::floor(d.x())), int(std::floor(d.y()))};
-}
-
-std::optional<CellIndex> GridGeometry::cellAt(const Eigen::Vector2d& p) const {
-  if (!p.allFinite() || !containsWorld(p)) return std::nullopt;
-  const CellIndex c = cellAtUnchecked(p);
-  // Guards the last cell against rounding of (p - origin) / resolution up to nx.
-  if (!contains(c)) return std::nullopt;
-  return c;
-}
-
 Eigen::Vector2d GridGeometry::cellCenter(CellIndex c) const {
   return origin_ + Eigen::Vector2d(c.ix + 0.5, c.iy + 0.5) * resolution_;
 }

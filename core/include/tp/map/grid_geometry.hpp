@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 
 #include "tp/map/cell_region.hpp"
@@ -26,12 +27,25 @@ class GridGeometry {
   CellRegion full() const { return {0, 0, nx_, ny_}; }
 
   bool contains(CellIndex c) const { return c.ix >= 0 && c.iy >= 0 && c.ix < nx_ && c.iy < ny_; }
+  // These three are inline: the mapper and the LiDAR call them for every return of a scan.
   // Inside the map's rectangle [origin, origin + size).
-  bool containsWorld(const Eigen::Vector2d& p) const;
+  bool containsWorld(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d d = p - origin_;
+    return d.x() >= 0.0 && d.y() >= 0.0 && d.x() < nx_ * resolution_ && d.y() < ny_ * resolution_;
+  }
   // The cell whose square holds p, or nullopt off the map.
-  std::optional<CellIndex> cellAt(const Eigen::Vector2d& p) const;
+  std::optional<CellIndex> cellAt(const Eigen::Vector2d& p) const {
+    if (!p.allFinite() || !containsWorld(p)) return std::nullopt;
+    const CellIndex c = cellAtUnchecked(p);
+    // Guards the last cell against rounding of (p - origin) / resolution up to nx.
+    if (!contains(c)) return std::nullopt;
+    return c;
+  }
   // Unchecked: may return indices outside the map.
-  CellIndex cellAtUnchecked(const Eigen::Vector2d& p) const;
+  CellIndex cellAtUnchecked(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d d = (p - origin_) * inv_resolution_;
+    return {int(std::floor(d.x())), int(std::floor(d.y()))};
+  }
   Eigen::Vector2d cellCenter(CellIndex c) const;
   std::size_t linearIndex(CellIndex c) const { return std::size_t(c.iy) * nx_ + c.ix; }
   CellRegion clip(const CellRegion& r) const { return r.intersected(full()); }
