@@ -13,6 +13,7 @@
 
 #include "../tests/hosts/perception/analytic_scene.hpp"
 #include "terrain_mapper.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace {
 
@@ -34,9 +35,7 @@ Drive makeDrive(double sensor_height, const tp::test::LidarModel& lidar) {
   Drive d;
   d.scene.slope_x = kSlope;
   std::mt19937_64 rng(42);
-  auto uniform = [&](double lo, double hi) {
-    return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53;
-  };
+  auto uniform = [&](double lo, double hi) { return tp::uniformDraw(rng, lo, hi); };
   for (int i = 0; i < 60; ++i) {
     const double x = uniform(12.0, 60.0), y = uniform(10.0, 50.0), r = uniform(0.15, 0.3);
     if (std::abs(y - 30.0) < 1.5) continue;  // keep the vehicle's lane clear

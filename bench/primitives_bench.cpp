@@ -17,6 +17,7 @@
 #include "tp/motion/paired_trig.hpp"
 #include "tp/motion/primitive_sampler.hpp"
 #include "tp/motion/reeds_shepp_solver.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace {
 
@@ -139,7 +140,7 @@ const Angles& angles() {
   static const Angles out = [] {
     Angles r;
     std::mt19937_64 rng(5);
-    auto draw = [&] { return (double(rng() >> 11) * 0x1p-53 * 2.0 - 1.0) * M_PI; };
+    auto draw = [&] { return tp::uniformDraw(rng, -M_PI, M_PI); };
     for (std::size_t i = 0; i < kPairs; ++i) {
       r.a.push_back(draw());
       r.b.push_back(draw());

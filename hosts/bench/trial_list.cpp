@@ -19,9 +19,7 @@ constexpr std::uint64_t kDensityStream = 201;
 constexpr std::uint64_t kPairStream = 202;
 constexpr std::uint64_t kRunStreamBase = 1000;
 
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * sim::unitDraw(rng);
-}
+double uniform(std::mt19937_64& rng, double lo, double hi) { return uniformDraw(rng, lo, hi); }
 
 }  // namespace
 
@@ -31,7 +29,7 @@ std::vector<MapDraw> drawMaps(const MapsSpec& maps) {
     MapDraw m;
     m.index = i;
     m.seed = maps.seed + std::uint64_t(i);
-    std::mt19937_64 rng(sim::streamSeed(m.seed, kDensityStream));
+    std::mt19937_64 rng(streamSeed(m.seed, kDensityStream));
     m.obstacle_density = uniform(rng, maps.density_min, maps.density_max);
     out.push_back(m);
   }
@@ -40,7 +38,7 @@ std::vector<MapDraw> drawMaps(const MapsSpec& maps) {
 
 std::vector<PosePair> drawPairs(const PairsSpec& p, const MapDraw& map, double width_m,
                                 double height_m, const PoseTest& admissible) {
-  std::mt19937_64 rng(sim::streamSeed(map.seed, kPairStream));
+  std::mt19937_64 rng(streamSeed(map.seed, kPairStream));
   const double lo_x = p.margin_m, hi_x = width_m - p.margin_m;
   const double lo_y = p.margin_m, hi_y = height_m - p.margin_m;
   auto inside = [&](double x, double y) {
@@ -101,7 +99,7 @@ std::vector<PosePair> drawAdmissiblePairs(const BenchConfig& bench, const MapDra
 }
 
 std::uint64_t runSeed(const MapDraw& map, int pair) {
-  return sim::streamSeed(map.seed, kRunStreamBase + std::uint64_t(pair));
+  return streamSeed(map.seed, kRunStreamBase + std::uint64_t(pair));
 }
 
 std::string TrialSpec::key(const BenchConfig& b) const {

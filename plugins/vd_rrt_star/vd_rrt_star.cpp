@@ -7,6 +7,7 @@
 #include "tp/motion/state_lattice.hpp"
 #include "tp/plan/plan_endpoints.hpp"
 #include "tp/plugins/plugin_export.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace tp::plugins {
 
@@ -58,7 +59,7 @@ void VdRrtStar::onMapUpdate(const std::vector<CellRegion>& changed) {
   for (const CellRegion& r : changed) sampler_.markChanged(r);
 }
 
-double VdRrtStar::uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
+double VdRrtStar::uniform() { return unitDraw(rng_); }
 
 double VdRrtStar::radius(std::size_t n) const {
   const double nn = double(std::max<std::size_t>(n, 2));

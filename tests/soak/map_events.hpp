@@ -6,6 +6,7 @@
 
 #include "changing_world.hpp"
 #include "tp/geometry/pose.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace tp::soak {
 
@@ -35,7 +36,7 @@ class MapEvents {
   long skipped() const { return skipped_; }
 
  private:
-  double draw() { return double(rng_() >> 11) * 0x1.0p-53; }  // uniform [0, 1), portable
+  double draw() { return unitDraw(rng_); }
   bool placeAhead(const Path& committed, std::size_t progress, Blocker& b);
   bool placeAnywhere(Blocker& b);
   bool allowed(const Blocker& b, const Pose2& vehicle) const;

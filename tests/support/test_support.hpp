@@ -2,7 +2,6 @@
 
 #include <cstring>
 #include <filesystem>
-#include <random>
 #include <string>
 
 namespace tp::test {
@@ -23,10 +22,6 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-// ../shared/data of the source tree (TP_SHARED_DATA overrides); empty if absent.
-// [0, 1) from the top 53 bits of one draw: the same on every standard library.
-inline double unitDraw(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
-
 // Bit-identical, the determinism tests' equality (NaN equals NaN, 0.0 differs from -0.0).
 // memcmp, not std::bit_cast: the ROS tests are C++17.
 inline bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -35,6 +30,7 @@ inline bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) 
 // The whole file as bytes; "" when it cannot be read.
 std::string fileText(const std::filesystem::path& p);
 
+// ../shared/data of the source tree (TP_SHARED_DATA overrides); empty if absent.
 std::filesystem::path sharedDataDir();
 
 std::string sourceDir();

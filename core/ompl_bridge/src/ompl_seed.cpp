@@ -3,16 +3,13 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "tp/ompl/ompl_log.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace tp::ompl_bridge {
 
 std::uint32_t omplSeedFor(std::uint64_t run_seed) {
   // splitmix64: neighbouring run seeds give unrelated OMPL seeds.
-  std::uint64_t z = run_seed + 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  const auto s = std::uint32_t(z);
+  const auto s = std::uint32_t(streamSeed(run_seed, 0));
   return s == 0 ? 1u : s;
 }
 

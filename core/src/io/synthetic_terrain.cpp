@@ -12,22 +12,11 @@
 #include "tp/diagnostics.hpp"
 #include "tp/geometry/grid_crossings.hpp"
 #include "tp/io/map_source.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace tp {
 
 namespace {
-
-// Independent streams from one seed (splitmix64: every bit of the seed reaches every stream).
-std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-// [0, 1) from the top 53 bits: exact and identical on every standard library, unlike
-// std::uniform_real_distribution.
-double unitDraw(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
 
 void check(bool ok, const std::string& what) {
   if (!ok) throw InputError("synthetic terrain: " + what);

@@ -2,6 +2,8 @@
 
 #include <random>
 
+#include "tp/random/portable_draws.hpp"
+
 namespace tp::sim {
 
 // Uniform and standard normal variates taken from the raw 64-bit output of a mt19937_64, so that
@@ -15,7 +17,7 @@ class GaussianDraws {
   explicit GaussianDraws(std::mt19937_64& rng) : rng_(rng) {}
 
   // [0, 1) with 53 random bits.
-  double uniform() { return double(rng_() >> 11) * 0x1.0p-53; }
+  double uniform() { return unitDraw(rng_); }
   double normal();
 
  private:

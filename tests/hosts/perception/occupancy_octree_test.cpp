@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "occupancy_octree.hpp"
+#include "tp/random/portable_draws.hpp"
 
 #include <map>
 #include <random>
@@ -126,9 +127,7 @@ TEST(OccupancyOctree, WholeRaysGiveOctoMapsOwnInsertPointCloud) {
   reference.setClampingThresMax(p.clamping_max);
   reference.setOccupancyThres(p.occupancy_threshold);
   std::mt19937_64 rng(11);
-  auto uniform = [&](double lo, double hi) {
-    return float(lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53);
-  };
+  auto uniform = [&](double lo, double hi) { return float(uniformDraw(rng, lo, hi)); };
   OctreeUpdate u;
   for (int scan = 0; scan < 6; ++scan) {
     const Eigen::Vector3f o(uniform(-1, 1), uniform(-1, 1), uniform(0.3, 1.5));

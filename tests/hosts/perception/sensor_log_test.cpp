@@ -11,6 +11,7 @@
 
 #include "expect_input_error.hpp"
 #include "test_support.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace tp::perception {
 namespace {
@@ -20,22 +21,19 @@ using test::expectInputError;
 using test::TempDir;
 using Labels = std::vector<std::pair<CellIndex, std::int32_t>>;
 
-// Uniform in [lo, hi) from the raw 64 bits (std::*_distribution is implementation-defined).
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53;
-}
-
 LidarScan randomScan(std::mt19937_64& rng, double stamp, std::size_t points) {
   LidarScan s;
   s.stamp_s = stamp;
   const Eigen::Vector3d axis =
-      Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)).normalized();
-  s.sensor_to_world =
-      Eigen::Translation3d(uniform(rng, -50, 50), uniform(rng, -50, 50), uniform(rng, 0, 3)) *
-      Eigen::AngleAxisd(uniform(rng, -M_PI, M_PI), axis);
+      Eigen::Vector3d(uniformDraw(rng, -1, 1), uniformDraw(rng, -1, 1), uniformDraw(rng, -1, 1))
+          .normalized();
+  s.sensor_to_world = Eigen::Translation3d(uniformDraw(rng, -50, 50), uniformDraw(rng, -50, 50),
+                                           uniformDraw(rng, 0, 3)) *
+                      Eigen::AngleAxisd(uniformDraw(rng, -M_PI, M_PI), axis);
   for (std::size_t i = 0; i < points; ++i)
-    s.cloud.push_back(pcl::PointXYZ(float(uniform(rng, -30, 30)), float(uniform(rng, -30, 30)),
-                                    float(uniform(rng, -2, 5))));
+    s.cloud.push_back(pcl::PointXYZ(float(uniformDraw(rng, -30, 30)),
+                                    float(uniformDraw(rng, -30, 30)),
+                                    float(uniformDraw(rng, -2, 5))));
   return s;
 }
 
@@ -60,9 +58,10 @@ struct RecordedLog {
     poses = {{0.0, -0.0, 4.9e-324, 0.1, 1.0 / 3.0, -M_PI / 7, 1e-300, 2.5},
              {0.01, 12.345678901234567, -3.0, M_PI, 0.2, 0.0, -0.05, -1.0}};
     for (int i = 0; i < 5; ++i)
-      poses.push_back({0.02 + 0.01 * i, uniform(rng, -100, 100), uniform(rng, -100, 100),
-                       uniform(rng, -M_PI, M_PI), uniform(rng, -1, 1), uniform(rng, -0.3, 0.3),
-                       uniform(rng, -0.3, 0.3), uniform(rng, 0, 2)});
+      poses.push_back({0.02 + 0.01 * i, uniformDraw(rng, -100, 100), uniformDraw(rng, -100, 100),
+                       uniformDraw(rng, -M_PI, M_PI), uniformDraw(rng, -1, 1),
+                       uniformDraw(rng, -0.3, 0.3), uniformDraw(rng, -0.3, 0.3),
+                       uniformDraw(rng, 0, 2)});
     for (const LoggedPose& p : poses)
       w.addPose(p.stamp_s, p.x, p.y, p.yaw, p.z, p.pitch, p.roll, p.speed_mps);
     soil = {{0.1, {{{0, 0}, 0}, {{39, 29}, 2}, {{5, 7}, 1}}},

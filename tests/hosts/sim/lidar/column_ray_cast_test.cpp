@@ -7,13 +7,12 @@
 
 #include "reference_ray_cast.hpp"
 #include "test_support.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace tp::sim {
 namespace {
 
-double between(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * test::unitDraw(rng);
-}
+double between(std::mt19937_64& rng, double lo, double hi) { return uniformDraw(rng, lo, hi); }
 
 // Rolling ground, a few raised blocks (obstacles with vertical sides) and unknown holes.
 FloatLayer randomWorld(int nx, int ny, std::mt19937_64& rng) {
@@ -21,7 +20,7 @@ FloatLayer randomWorld(int nx, int ny, std::mt19937_64& rng) {
   const double fx = between(rng, 0.05, 0.5), fy = between(rng, 0.05, 0.5);
   for (int iy = 0; iy < ny; ++iy)
     for (int ix = 0; ix < nx; ++ix)
-      f(ix, iy) = float(std::sin(fx * ix) * std::cos(fy * iy) + 0.3 * test::unitDraw(rng));
+      f(ix, iy) = float(std::sin(fx * ix) * std::cos(fy * iy) + 0.3 * unitDraw(rng));
   auto paint = [&](float value) {
     const int w = 1 + int(rng() % 4), h = 1 + int(rng() % 4);
     const int x0 = int(rng() % unsigned(nx)), y0 = int(rng() % unsigned(ny));

@@ -9,6 +9,7 @@
 
 #include "test_support.hpp"
 #include "tp/diagnostics.hpp"
+#include "tp/random/portable_draws.hpp"
 
 namespace tp::sim {
 namespace {
@@ -17,8 +18,7 @@ constexpr float kNegInf = -std::numeric_limits<float>::infinity();
 
 FloatLayer randomField(int nx, int ny, std::mt19937_64& rng) {
   FloatLayer f(nx, ny, 0.0f);
-  for (float& h : f.data())
-    h = test::unitDraw(rng) < 0.1 ? kUnknown : float(10.0 * test::unitDraw(rng) - 5.0);
+  for (float& h : f.data()) h = unitDraw(rng) < 0.1 ? kUnknown : float(10.0 * unitDraw(rng) - 5.0);
   return f;
 }
 
