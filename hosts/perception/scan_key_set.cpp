@@ -1,6 +1,7 @@
 #include "scan_key_set.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 
 namespace tp::perception {
